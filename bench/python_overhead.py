@@ -4,7 +4,8 @@
 1. call overhead: ac.trim() and op.modes() through Python against the same C++ calls
    (TrimAircraft, Analyse: the facade's TrimAt, AnalyzeModes and the handling qualities) timed
    inside C++ (_flightsim.facade_seconds), per call: the fastest of interleaved rounds (the
-   least disturbed by other processes on a shared machine);
+   least disturbed by other processes on a shared machine) and their median, by the wall clock
+   and by the thread's CPU time (which leaves out the time other processes hold the core);
 2. sweep throughput: a 10,000-point grid (100 altitudes 8000..9980 m x 100 speeds 150..249 m/s,
    bench/bench_modes.cpp's BM_Sweep10000) by `flightsim sweep --json`, flightsim.sweep on local
    threads, and flightsim.sweep on a LocalCluster(n_workers=2, threads_per_worker=1).
@@ -15,6 +16,7 @@ Usage: .venv/bin/python bench/python_overhead.py [--rounds N] [--skip-sweep] [--
 import argparse
 import os
 import pathlib
+import statistics
 import subprocess
 import time
 
@@ -29,29 +31,37 @@ SPEEDS = [150.0 + i for i in range(100)]
 
 
 def per_call(function, repeat):
-    """The seconds a call takes, over one round of `repeat` calls."""
-    start = time.perf_counter()
+    """The seconds a call takes, over one round of `repeat` calls: (wall clock, this thread's
+    CPU time)."""
+    start, cpu_start = time.perf_counter(), time.thread_time()
     for _ in range(repeat):
         function()
-    return (time.perf_counter() - start) / repeat
+    return ((time.perf_counter() - start) / repeat, (time.thread_time() - cpu_start) / repeat)
 
 
 def overhead(rounds):
     ac = flightsim.load(PATH)
     op = ac.trim()
+    repeat = 200
+    load = os.getloadavg()[0]
     rows = []
-    for name, call, repeat, python in (("trim", "trim", 200, ac.trim),
-                                       ("modes", "modes", 200, op.modes)):
+    for name, python in (("trim", ac.trim), ("modes", op.modes)):
         native, through_python = [], []
         for _ in range(rounds):  # interleaved, so both see the same load
-            native.append(_flightsim.facade_seconds(ac._native, call, repeat) / repeat)
+            wall, cpu = _flightsim.facade_seconds(ac._native, name, repeat)
+            native.append((wall / repeat, cpu / repeat))
             through_python.append(per_call(python, repeat))
-        rows.append((name, min(native), min(through_python)))
-    print("call overhead (fastest of %d rounds, per call)" % rounds)
-    print(f"  {'call':<8} {'C++ facade':>12} {'Python':>12} {'overhead':>12}")
+        rows.append((name, native, through_python))
+    print(f"call overhead (per call; {rounds} interleaved rounds of {repeat} calls; machine load "
+          f"{load:.1f} before, {os.getloadavg()[0]:.1f} after, {os.cpu_count()} cores)")
+    print(f"  {'call':<6} {'clock':<5} {'':<7} {'C++ facade':>12} {'Python':>12} {'overhead':>12}")
     for name, native, through_python in rows:
-        print(f"  {name:<8} {native * 1e6:>9.1f} us {through_python * 1e6:>9.1f} us "
-              f"{(through_python - native) * 1e6:>9.1f} us")
+        for clock, k in (("wall", 0), ("cpu", 1)):
+            for statistic, f in (("min", min), ("median", statistics.median)):
+                cxx = f(t[k] for t in native)
+                py = f(t[k] for t in through_python)
+                print(f"  {name:<6} {clock:<5} {statistic:<7} {cxx * 1e6:>9.1f} us "
+                      f"{py * 1e6:>9.1f} us {(py - cxx) * 1e6:>9.1f} us")
 
 
 def timed(function):

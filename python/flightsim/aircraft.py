@@ -5,7 +5,6 @@ import os
 from . import _flightsim
 from .linear import LinearModel
 from . import frequency
-from .modes import modes_of
 from .response import history_inputs, respond
 
 # The trim JSON's fields, in its order (`flightsim trim --json`, "trim" object).
@@ -122,8 +121,7 @@ class OperatingPoint:
         longitudinal modes first, fastest first within a block. Raises
         :class:`flightsim.InputError` at a banked, turning or sideslipping trim, where the
         separate longitudinal and lateral blocks are not the aircraft's dynamics."""
-        return modes_of(self._native.modes(axes))
-
+        return self._native.modes(axes)
 
     def derivatives(self):
         """The stability and control derivatives (stability axes), the content of

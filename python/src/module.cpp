@@ -1,6 +1,7 @@
 // flightsim._flightsim: the compiled half of the Python module. It converts pipeline.hpp's
-// values to Python (dicts with the keys of the CLI's JSON, NumPy arrays, complex numbers); the
-// classes a user sees are in flightsim/__init__.py. Heavy calls release the GIL.
+// values to Python (dicts with the keys of the CLI's JSON, NumPy arrays, complex numbers; the
+// modes as flightsim.Mode objects that read the analysis lazily); the other classes a user
+// sees are in flightsim/__init__.py. Heavy calls release the GIL.
 //
 // No argument is an Eigen type: Debian 12's pybind11 (2.10) loads one through NumPy's
 // PyArray_CopyInto, a slot of NumPy's C-API table that NumPy 2 removed (it is null there), so
@@ -11,10 +12,14 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <ctime>
+#include <memory>
 #include <string>
+#include <utility>
 
 #include "flightsim/errors.hpp"
 #include "pipeline.hpp"
@@ -68,33 +73,74 @@ py::dict LinearDict(const LinearizedAircraft& m) {
   return d;
 }
 
-py::dict ModeDict(const Mode& m) {
-  const ModeFigures& f = m.dimensional;
-  const ModeFigures& n = m.nondimensional;
-  py::list eigenvector;
-  for (const EigenvectorComponent& c : m.eigenvector)
-    eigenvector.append(py::dict("state"_a = c.state, "value"_a = c.value,
-                                "magnitude"_a = c.magnitude(), "phase_deg"_a = c.phase_deg()));
-  return py::dict(
-      "name"_a = m.name, "eigenvalue"_a = f.eigenvalue,
-      "eigenvalue_nondimensional"_a = n.eigenvalue, "omega_n"_a = Number(f.omega_n),
-      "zeta"_a = Number(f.zeta), "period"_a = Number(f.period),
-      "time_to_half"_a = Number(f.time_to_half), "time_to_double"_a = Number(f.time_to_double),
-      "cycles_to_half"_a = Number(f.cycles_to_half),
-      "cycles_to_double"_a = Number(f.cycles_to_double),
-      "log_decrement"_a = Number(f.log_decrement),
-      "nondimensional"_a = py::dict("omega_n"_a = Number(n.omega_n), "period"_a = Number(n.period),
-                                    "time_to_half"_a = Number(n.time_to_half),
-                                    "time_to_double"_a = Number(n.time_to_double)),
-      "eigenvector"_a = eigenvector);
+// A modal analysis shared by the Python objects of its modes, which read it lazily.
+using SharedAnalysis = std::shared_ptr<const ModalAnalysis>;
+
+// One mode as Python sees it (flightsim.Mode): its block and the analysis it belongs to; the
+// dicts and lists a user may not ask for are built on access (the eigenvector once).
+struct ModeView {
+  SharedAnalysis analysis;
+  const BlockModes* block;
+  const std::vector<ApproximateMode>* approximations;  // the block's
+  const Mode* mode;
+  py::object eigenvector;  // state -> complex, built on first access
+};
+
+const char* BlockName(const BlockModes& b) {
+  return b.block == Block::kLongitudinal ? "longitudinal" : "lateral";
 }
 
-// The approximations of a block with their errors against its exact modes (ErrorOf).
-py::list ApproximationsList(const std::vector<ApproximateMode>& list, const BlockModes& block) {
+// The mode a MIL-F-8785C criterion judges: its name's prefix ("short_period_damping"); the
+// control anticipation parameter is the short period's.
+bool Judges(const std::string& criterion, const std::string& mode) {
+  if (criterion == "control_anticipation_parameter") return mode == "short_period";
+  for (const char* name : {"short_period", "phugoid", "dutch_roll", "roll", "spiral"})
+    if (criterion.rfind(std::string(name) + "_", 0) == 0) return mode == name;
+  return false;
+}
+
+py::dict NondimensionalDict(const ModeFigures& n) {
+  return py::dict("omega_n"_a = Number(n.omega_n), "period"_a = Number(n.period),
+                  "time_to_half"_a = Number(n.time_to_half),
+                  "time_to_double"_a = Number(n.time_to_double));
+}
+
+py::dict ReIm(std::complex<double> z) { return py::dict("re"_a = z.real(), "im"_a = z.imag()); }
+
+// The figures of a mode as `modes --json` and `sweep --json` have them, after name and the
+// eigenvalues (complex numbers as `complex`: a Python complex, or ReIm's {"re", "im"}).
+template <typename Complex>
+py::dict FiguresDict(const Mode& m, Complex complex) {
+  const ModeFigures& f = m.dimensional;
+  return py::dict("name"_a = m.name, "eigenvalue"_a = complex(f.eigenvalue),
+                  "eigenvalue_nondimensional"_a = complex(m.nondimensional.eigenvalue),
+                  "omega_n"_a = Number(f.omega_n), "zeta"_a = Number(f.zeta),
+                  "period"_a = Number(f.period), "time_to_half"_a = Number(f.time_to_half),
+                  "time_to_double"_a = Number(f.time_to_double),
+                  "cycles_to_half"_a = Number(f.cycles_to_half),
+                  "cycles_to_double"_a = Number(f.cycles_to_double),
+                  "log_decrement"_a = Number(f.log_decrement));
+}
+
+// The mode's object of `modes --json` (complex numbers as {"re", "im"}).
+py::dict ModeJson(const Mode& m) {
+  py::dict d = FiguresDict(m, ReIm);
+  d["nondimensional"] = NondimensionalDict(m.nondimensional);
+  py::list eigenvector;
+  for (const EigenvectorComponent& c : m.eigenvector)
+    eigenvector.append(py::dict("state"_a = c.state, "magnitude"_a = c.magnitude(),
+                                "phase_deg"_a = c.phase_deg()));
+  d["eigenvector"] = eigenvector;
+  return d;
+}
+
+// The notes' approximations of the mode with their errors against it (ErrorOf).
+py::list ApproximationsOf(const ModeView& v) {
   py::list out;
-  for (const ApproximateMode& a : list) {
+  for (const ApproximateMode& a : *v.approximations) {
+    if (v.mode->name != a.mode) continue;
     py::object error = py::none();
-    if (const std::optional<ApproximationError> e = ErrorOf(a, block))
+    if (const std::optional<ApproximationError> e = ErrorOf(a, *v.block))
       error = py::dict("omega_n_relative"_a = e->omega_n_relative,
                        "zeta_absolute"_a = e->zeta_absolute);
     out.append(py::dict("name"_a = a.name, "equation"_a = a.equation, "mode"_a = a.mode,
@@ -104,49 +150,104 @@ py::list ApproximationsList(const std::vector<ApproximateMode>& list, const Bloc
   return out;
 }
 
-template <typename Model>
-py::dict BlockDict(const char* const* states, const char* const* inputs, const Model& model,
-                   const BlockModes& block, const std::vector<ApproximateMode>& approximations) {
-  py::list eigenvector_states, modes;
-  if (!block.modes.empty())
-    for (const EigenvectorComponent& c : block.modes.front().eigenvector)
-      eigenvector_states.append(c.state);
-  for (const Mode& m : block.modes) modes.append(ModeDict(m));
-  // The JSON's block lists the first four states and their A and B (psi left out).
-  return py::dict(
-      "states"_a = Names(states, nullptr, 4), "inputs"_a = Names(inputs, nullptr, 2),
-      "eigenvector_states"_a = eigenvector_states,
-      "A"_a = Eigen::Matrix4d(model.A.template topLeftCorner<4, 4>()),
-      "B"_a = Eigen::Matrix<double, 4, 2>(model.B.template topRows<4>()),
-      "characteristic_polynomial"_a = block.characteristic_polynomial,
-      "characteristic_polynomial_nondimensional"_a = block.characteristic_polynomial_nondimensional,
-      "nondimensional_time_unit"_a = block.time_scale, "modes"_a = modes,
-      "approximations"_a = ApproximationsList(approximations, block));
+// The file's MIL-F-8785C verdicts on the mode, as `modes --json`'s handling_qualities has them.
+py::list VerdictsOf(const ModeView& v) {
+  py::list out;
+  for (const Verdict& e : v.analysis->verdicts)
+    if (Judges(e.criterion, v.mode->name))
+      out.append(py::dict("criterion"_a = e.criterion, "paragraph"_a = e.paragraph,
+                          "value"_a = Number(e.value), "unit"_a = e.unit,
+                          "level"_a = e.level ? py::object(py::int_(*e.level)) : py::none(),
+                          "verdict"_a = LevelName(e.level), "limits"_a = e.limits));
+  return out;
 }
 
-py::object HandlingQualitiesDict(const ModalAnalysis& a) {
-  if (!a.flying_qualities) return py::none();
-  py::list verdicts;
-  for (const Verdict& v : a.verdicts)
-    verdicts.append(py::dict("criterion"_a = v.criterion, "paragraph"_a = v.paragraph,
-                             "value"_a = Number(v.value), "unit"_a = v.unit,
-                             "level"_a = v.level ? py::object(py::int_(*v.level)) : py::none(),
-                             "verdict"_a = LevelName(v.level), "limits"_a = v.limits));
-  return py::dict("class"_a = ClassName(a.flying_qualities->aircraft_class),
-                  "category"_a = std::string(1, a.flying_qualities->category),
-                  "verdicts"_a = verdicts);
+// The worst Level of the verdicts on the mode; None without one.
+py::object LevelOf(const ModeView& v) {
+  std::optional<int> worst;
+  for (const Verdict& e : v.analysis->verdicts)
+    if (e.level && Judges(e.criterion, v.mode->name)) worst = std::max(worst.value_or(0), *e.level);
+  return worst ? py::object(py::int_(*worst)) : py::none();
 }
 
-py::dict ModesDict(const ModalAnalysis& m) {
-  const ModesAnalysis& a = m.analysis;
-  py::dict d;
-  d["axes"] = a.linear.axes == Axes::kStability ? "stability" : "body";
-  d["longitudinal"] = BlockDict(kLongitudinalStates, kLongitudinalInputs, a.linear.longitudinal,
-                                a.modes.longitudinal, a.longitudinal_approximations);
-  d["lateral"] = BlockDict(kLateralStates, kLateralInputs, a.linear.lateral, a.modes.lateral,
-                           a.lateral_approximations);
-  d["handling_qualities"] = HandlingQualitiesDict(m);
-  return d;
+// The Mode objects of an analysis: longitudinal first, fastest first within a block.
+py::list ModeList(ModalAnalysis&& analysis) {
+  const SharedAnalysis shared = std::make_shared<const ModalAnalysis>(std::move(analysis));
+  const ModesAnalysis& a = shared->analysis;
+  py::list out;
+  for (const auto& [block, approximations] :
+       {std::pair{&a.modes.longitudinal, &a.longitudinal_approximations},
+        std::pair{&a.modes.lateral, &a.lateral_approximations}})
+    for (const Mode& m : block->modes)
+      out.append(py::cast(ModeView{shared, block, approximations, &m, py::none()}));
+  return out;
+}
+
+// Binds flightsim.Mode (ModeView) with its docstring and read-only properties.
+void BindMode(py::module_& m) {
+  using Figure = std::optional<double> ModeFigures::*;
+  py::class_<ModeView> mode(m, "Mode",
+                            R"(One mode of op.modes(), as `flightsim modes --json` has it.
+
+A real root, or a complex pair listed once with its positive imaginary part. SI and
+radians; None where a figure does not apply (no period for a real root ...).
+
+Attributes (read-only):
+  name: short_period, phugoid, roll, spiral, dutch_roll, or a descriptive name.
+  block: "longitudinal" or "lateral".
+  eigenvalue, eigenvalue_nondimensional: complex, 1/s and in the notes' time 2 u0 t / c
+    (longitudinal) or 2 u0 t / b (lateral).
+  omega_n (rad/s), zeta, period (s), time_to_half, time_to_double (s), cycles_to_half,
+    cycles_to_double, log_decrement: notes eqs. (5.5)-(5.8).
+  nondimensional: dict of omega_n, period, time_to_half, time_to_double in that time.
+  eigenvector: dict state -> complex in the notes' nondimensional variables, theta or phi
+    normalised to 1.
+  approximations: the notes' approximate forms of this mode (dicts: name, equation, mode,
+    omega_n, zeta, eigenvalue as complex, error).
+  verdicts: the MIL-F-8785C verdicts on it (dicts as the JSON's handling_qualities), and
+  level: their worst Level (None without the file's flying_qualities).)");
+  mode.def_property_readonly("name", [](const ModeView& v) { return v.mode->name; })
+      .def_property_readonly("block", [](const ModeView& v) { return BlockName(*v.block); })
+      .def_property_readonly("eigenvalue",
+                             [](const ModeView& v) { return v.mode->dimensional.eigenvalue; })
+      .def_property_readonly("eigenvalue_nondimensional",
+                             [](const ModeView& v) { return v.mode->nondimensional.eigenvalue; })
+      .def_property_readonly("omega_n",
+                             [](const ModeView& v) { return Number(v.mode->dimensional.omega_n); })
+      .def_property_readonly("zeta",
+                             [](const ModeView& v) { return Number(v.mode->dimensional.zeta); });
+  for (const auto& [name, figure] : {std::pair<const char*, Figure>{"period", &ModeFigures::period},
+                                     {"time_to_half", &ModeFigures::time_to_half},
+                                     {"time_to_double", &ModeFigures::time_to_double},
+                                     {"cycles_to_half", &ModeFigures::cycles_to_half},
+                                     {"cycles_to_double", &ModeFigures::cycles_to_double},
+                                     {"log_decrement", &ModeFigures::log_decrement}})
+    mode.def_property_readonly(
+        name, [figure = figure](const ModeView& v) { return Number(v.mode->dimensional.*figure); });
+  mode.def_property_readonly(
+          "nondimensional",
+          [](const ModeView& v) { return NondimensionalDict(v.mode->nondimensional); })
+      .def_property_readonly("eigenvector",
+                             [](ModeView& v) {
+                               if (v.eigenvector.is_none()) {
+                                 py::dict d;
+                                 for (const EigenvectorComponent& c : v.mode->eigenvector)
+                                   d[c.state] = c.value;
+                                 v.eigenvector = d;
+                               }
+                               return v.eigenvector;
+                             })
+      .def_property_readonly("approximations", &ApproximationsOf)
+      .def_property_readonly("verdicts", &VerdictsOf)
+      .def_property_readonly("level", &LevelOf)
+      .def(
+          "as_dict", [](const ModeView& v) { return ModeJson(*v.mode); },
+          "The mode's object of `modes --json` (complex numbers as {\"re\", \"im\"}).")
+      .def("__repr__", [](const ModeView& v) {
+        const ModeFigures& f = v.mode->dimensional;
+        return py::str("<flightsim.Mode {} eigenvalue={:.6g} omega_n={:.6g} zeta={:.6g}>")
+            .format(v.mode->name, f.eigenvalue, f.omega_n, f.zeta);
+      });
 }
 
 // One sweep point as an object of `flightsim sweep --json`'s points: condition, then either
@@ -161,22 +262,9 @@ py::dict SweepPointDict(const SweepPoint& p) {
     return d;
   }
   d["trim"] = TrimDict(*p.trim);
-  auto re_im = [](std::complex<double> z) {
-    return py::dict("re"_a = z.real(), "im"_a = z.imag());
-  };
   py::list modes;
   for (const BlockModes* b : {&p.modes->longitudinal, &p.modes->lateral})
-    for (const Mode& m : b->modes) {
-      const ModeFigures& f = m.dimensional;
-      modes.append(py::dict(
-          "name"_a = m.name, "eigenvalue"_a = re_im(f.eigenvalue),
-          "eigenvalue_nondimensional"_a = re_im(m.nondimensional.eigenvalue),
-          "omega_n"_a = Number(f.omega_n), "zeta"_a = Number(f.zeta), "period"_a = Number(f.period),
-          "time_to_half"_a = Number(f.time_to_half), "time_to_double"_a = Number(f.time_to_double),
-          "cycles_to_half"_a = Number(f.cycles_to_half),
-          "cycles_to_double"_a = Number(f.cycles_to_double),
-          "log_decrement"_a = Number(f.log_decrement)));
-    }
+    for (const Mode& m : b->modes) modes.append(FiguresDict(m, ReIm));
   d["modes"] = modes;
   return d;
 }
@@ -298,6 +386,13 @@ auto WithoutGil(F&& call) -> decltype(call()) {
   return call();
 }
 
+// The CPU time of the calling thread, s (what Python's time.thread_time() reads).
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 Axes ParseAxes(const std::string& axes) {
   if (axes == "stability") return Axes::kStability;
   if (axes == "body") return Axes::kBody;
@@ -327,6 +422,8 @@ PYBIND11_MODULE(_flightsim, m) {
     }
   });
 
+  BindMode(m);
+
   py::class_<Aircraft, std::shared_ptr<Aircraft>>(m, "Aircraft")
       .def_readonly("name", &Aircraft::name)
       .def_property_readonly("has_aerodynamics",
@@ -353,7 +450,7 @@ PYBIND11_MODULE(_flightsim, m) {
           "modes",
           [](const OperatingPoint& p, const std::string& axes) {
             const Axes a = ParseAxes(axes);
-            return ModesDict(WithoutGil([&] { return Analyse(p, a); }));
+            return ModeList(WithoutGil([&] { return Analyse(p, a); }));
           },
           "axes"_a = "stability");
 
@@ -419,19 +516,24 @@ PYBIND11_MODULE(_flightsim, m) {
       "rate"_a = 10.0, "rtol"_a = 1e-8, "atol"_a = 1e-8, "wind"_a = py::none(),
       "nonlinear"_a = true, "linear"_a = false);
   // For bench/python_overhead.py: the seconds `repeat` calls of TrimAircraft ("trim") or of
-  // Analyse at its trim ("modes") take inside C++, the baseline of the Python call overhead.
+  // Analyse at its trim ("modes") take inside C++, the baseline of the Python call overhead:
+  // (wall clock, this thread's CPU time), the second not counting the time other processes
+  // of a loaded machine hold the core.
   m.def(
       "facade_seconds",
       [](const std::shared_ptr<Aircraft>& aircraft, const std::string& call, int repeat) {
         return WithoutGil([&] {
           const OperatingPoint point = TrimAircraft(aircraft, {});
           const auto start = std::chrono::steady_clock::now();
+          const double cpu_start = ThreadCpuSeconds();
           for (int i = 0; i < repeat; ++i)
             if (call == "trim")
               TrimAircraft(aircraft, {});
             else
               Analyse(point, Axes::kStability);
-          return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          const double cpu = ThreadCpuSeconds() - cpu_start;
+          return std::pair(
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), cpu);
         });
       },
       "aircraft"_a, "call"_a, "repeat"_a);
