@@ -1,8 +1,10 @@
 """Aircraft files and operating points (a trim, or a derivatives file's reference)."""
 
 import os
+import re
 
 from . import _flightsim
+from ._flightsim import InputError
 from .linear import LinearModel
 from . import frequency
 from .response import history_inputs, respond
@@ -20,6 +22,26 @@ def load(path):
     Raises :class:`flightsim.InputError` naming the file, key, line and legal range.
     """
     return Aircraft(*_flightsim.load(os.fspath(path)))
+
+
+# A percentage of the mean aerodynamic chord: a decimal number, then "%" or "%MAC".
+_PERCENT = re.compile(r"([+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?)%(?:MAC|mac)?")
+
+
+def _cg(cg):
+    """(metres, fraction of the chord) of the ``cg`` keyword, as ``--cg`` reads its value."""
+    if cg is None:
+        return None, None
+    if isinstance(cg, str):
+        match = _PERCENT.fullmatch(cg)
+        if match is None:
+            raise InputError(f"cg: '{cg}' must be a number of metres aft of the file's centre "
+                             "of mass, or a percentage of the mean aerodynamic chord as a "
+                             "string ('25%' or '25%MAC')")
+        number = match.group(1)
+        # As the command line: a decimal exponent where it can be, so '21.26%' is 0.2126.
+        return None, float(number) / 100.0 if "e" in number.lower() else float(number + "e-2")
+    return float(cg), None
 
 
 class Aircraft:
@@ -41,8 +63,8 @@ class Aircraft:
     def __repr__(self):
         return f"<flightsim.Aircraft {self.name!r}>"
 
-    def trim(self, altitude=None, speed=None, mach=None, gamma=0.0, turn_rate=None, bank=None,
-             sideslip=None, load_factor=None):
+    def trim(self, altitude=None, speed=None, mach=None, gamma=None, turn_rate=None, bank=None,
+             sideslip=None, load_factor=None, glide=False, throttle=None, mass=None, cg=None):
         """Steady flight of a file with an ``aerodynamics`` block.
 
         ``altitude`` (m), ``speed`` (m/s true airspeed) or ``mach`` replace the file's
@@ -50,11 +72,22 @@ class Aircraft:
         is the flight-path angle, 0 (level) unless given. At most one of ``turn_rate``
         (rad/s) or ``bank`` (rad) for a coordinated turn, ``sideslip`` (rad) for a
         steady-heading sideslip, ``load_factor`` for a symmetric pull-up; none is straight
-        flight. Returns an :class:`OperatingPoint`.
+        flight.
+
+        ``glide=True`` (or a ``throttle`` given, 0..1; always for an aircraft without engines)
+        fixes the throttle (0 unless given) and solves the flight-path angle instead
+        (``op.gamma``; ``gamma`` cannot also be given), as ``--glide`` and ``--throttle``.
+
+        ``mass`` (kg) and ``cg`` give the loading, as ``--mass`` and ``--cg``: ``cg`` in metres
+        aft of the file's centre of mass along the body x axis, or a string ``"25%"`` (also
+        ``"25%MAC"``) for 25 % of the mean aerodynamic chord aft of its leading edge (the
+        file's ``configuration.h`` needed). Returns an :class:`OperatingPoint`.
         """
+        cg_metres, cg_mac = _cg(cg)
         return OperatingPoint(self, _flightsim.trim(
             self._native, altitude=altitude, speed=speed, mach=mach, gamma=gamma,
-            turn_rate=turn_rate, bank=bank, sideslip=sideslip, load_factor=load_factor))
+            turn_rate=turn_rate, bank=bank, sideslip=sideslip, load_factor=load_factor,
+            glide=glide, throttle=throttle, mass=mass, cg=cg_metres, cg_mac=cg_mac))
 
     def reference(self):
         """The reference condition of a file with ``stability_derivatives`` only (no trim):
@@ -77,7 +110,9 @@ class OperatingPoint:
     ``beta``, ``theta``, ``phi``, ``elevator``, ``aileron``, ``rudder``, ``throttle`` in SI and
     radians, ``thrust`` N, ``residual``, ``turn_rate`` rad/s, ``load_factor``); at a
     derivatives file's reference it has none (``trimmed`` is False). ``condition`` is the
-    resolved flight condition (``altitude``, ``speed``, ``mach``, ``density``, ``gamma``).
+    resolved flight condition (``altitude``, ``speed``, ``mach``, ``density``, ``gamma``);
+    ``gamma`` is its flight-path angle (a glide's solved one) and ``glide`` says whether the
+    trim was a glide.
     """
 
     def __init__(self, aircraft, native):
@@ -89,6 +124,17 @@ class OperatingPoint:
     @property
     def trimmed(self):
         return self._trim is not None
+
+    @property
+    def gamma(self):
+        """The flight-path angle, rad (``condition["gamma"]``): the one asked for, or the one a
+        glide solved."""
+        return self.condition["gamma"]
+
+    @property
+    def glide(self):
+        """Whether the trim is a glide: the flight-path angle solved, the throttle fixed."""
+        return self._native.glide
 
     def __getattr__(self, name):
         if name in TRIM_FIELDS:
@@ -110,11 +156,13 @@ class OperatingPoint:
         return (f"<flightsim.OperatingPoint {self.aircraft.name!r} alpha={self.alpha:.6g} "
                 f"elevator={self.elevator:.6g} throttle={self.throttle:.6g}>")
 
-    def linearize(self, axes="stability"):
+    def linearize(self, axes="stability", sensor_x=0.0):
         """The small-perturbation model, a :class:`LinearModel`: the numeric linearization at a
         trim, in ``axes`` "stability" (of the reference condition) or "body"; or the analytic
-        model of a derivatives file (stability axes)."""
-        return LinearModel(self._native.linearize(axes))
+        model of a derivatives file (stability axes). At a trim it has the output signals
+        (``outputs``: nz, nz_sensor at ``sensor_x`` m ahead of the centre of mass, altitude,
+        gamma, ay, V, alpha, beta), as ``linearize --json --sensor-x``."""
+        return LinearModel(self._native.linearize(axes, sensor_x=sensor_x))
 
     def modes(self, axes="stability"):
         """The modal analysis, as ``flightsim modes --json``: a list of :class:`Mode`,

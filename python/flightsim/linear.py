@@ -16,11 +16,14 @@ class LinearSystem:
     def to_control(self, name=None):
         """A ``control.StateSpace`` with C = I and D = 0: its outputs are the states, and
         states, inputs and outputs carry the names of ``states`` and ``inputs``."""
+        n, m = self.B.shape
+        return self._state_space(np.eye(n), np.zeros((n, m)), self.states, name)
+
+    def _state_space(self, C, D, outputs, name):
         import control
 
-        n, m = self.B.shape
-        return control.ss(self.A, self.B, np.eye(n), np.zeros((n, m)), states=self.states,
-                          inputs=self.inputs, outputs=self.states, name=name)
+        return control.ss(self.A, self.B, C, D, states=self.states, inputs=self.inputs,
+                          outputs=outputs, name=name)
 
     def __repr__(self):
         return f"<{type(self).__name__} states={self.states} inputs={self.inputs}>"
@@ -47,10 +50,20 @@ class LinearModel(LinearSystem):
     [elevator, aileron, rudder, throttle] (None for a derivatives file's analytic model).
     ``A``, ``B``, ``states``, ``inputs`` of the model itself are ``full``'s where it exists,
     else the two blocks side by side (9 states). ``axes`` is "stability" or "body".
+
+    ``outputs`` (at a trim; None at a derivatives file's reference) is ``linearize --json``'s
+    "outputs": y = C x + D u of the output signals (notes eq. 7.4) over the 12 body-axes
+    states, perturbations in SI and radians: ``signals`` (nz, nz_sensor, altitude, gamma, ay,
+    V, alpha, beta), their ``units``, ``states``, ``inputs``, ``C``, ``D`` (NumPy),
+    ``sensor_x`` (m ahead of the centre of mass, of nz_sensor) and ``axes`` ("body").
+    :meth:`to_control` has them as outputs after the states, C carried to the model's axes.
     """
 
     def __init__(self, native):
         self.axes = native["axes"]
+        outputs = native["outputs"]
+        self._outputs_C = None if outputs is None else np.array(outputs.pop("C_model"))
+        self.outputs = outputs
         self.longitudinal = LinearSystem(**native["longitudinal"])
         self.lateral = LinearSystem(**native["lateral"])
         full = native["full"]
@@ -59,3 +72,14 @@ class LinearModel(LinearSystem):
             super().__init__(self.full.states, self.full.inputs, self.full.A, self.full.B)
         else:
             super().__init__(*_block_diagonal(self.longitudinal, self.lateral))
+
+    def to_control(self, name=None):
+        """A ``control.StateSpace`` of the model: its outputs are the states (C = I, D = 0)
+        and then, at a trim, the output signals of ``outputs`` (their C in the model's axes:
+        the same physical signal in stability or body axes), all named."""
+        if self.outputs is None:
+            return super().to_control(name)
+        n, m = self.B.shape
+        C = np.vstack([np.eye(n), self._outputs_C])
+        D = np.vstack([np.zeros((n, m)), self.outputs["D"]])
+        return self._state_space(C, D, self.states + list(self.outputs["signals"]), name)

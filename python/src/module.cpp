@@ -73,6 +73,17 @@ py::dict LinearDict(const LinearizedAircraft& m) {
   return d;
 }
 
+// `linearize --json`'s "outputs" (C and D over the body-axes states), and C_model, C over the
+// states of the linear model it goes with (its axes).
+py::dict OutputsDict(const Outputs& o) {
+  return py::dict("axes"_a = "body", "sensor_x"_a = o.body.sensor_x,
+                  "signals"_a = Names(kOutputSignalNames, nullptr, kNumOutputSignals),
+                  "units"_a = Names(kOutputSignalUnits, nullptr, kNumOutputSignals),
+                  "states"_a = Names(kStateNames, nullptr, kNumStates),
+                  "inputs"_a = Names(kControlNames, nullptr, kNumControls), "C"_a = o.body.C,
+                  "D"_a = o.body.D, "C_model"_a = o.C_model);
+}
+
 // A modal analysis shared by the Python objects of its modes, which read it lazily.
 using SharedAnalysis = std::shared_ptr<const ModalAnalysis>;
 
@@ -439,13 +450,22 @@ PYBIND11_MODULE(_flightsim, m) {
                                return p.point.trim ? py::object(TrimDict(*p.point.trim))
                                                    : py::none();
                              })
+      .def_property_readonly(
+          "glide", [](const OperatingPoint& p) { return p.point.trim && p.point.trim->glide; })
       .def(
           "linearize",
-          [](const OperatingPoint& p, const std::string& axes) {
+          [](const OperatingPoint& p, const std::string& axes, double sensor_x) {
             const Axes a = ParseAxes(axes);
-            return LinearDict(WithoutGil([&] { return LinearModel(p, a); }));
+            auto [model, outputs] = WithoutGil([&] {
+              LinearizedAircraft model = LinearModel(p, a);
+              std::optional<Outputs> outputs = OutputsAt(p, model, sensor_x);
+              return std::pair(std::move(model), std::move(outputs));
+            });
+            py::dict d = LinearDict(model);
+            d["outputs"] = outputs ? py::object(OutputsDict(*outputs)) : py::none();
+            return d;
           },
-          "axes"_a = "stability")
+          "axes"_a = "stability", "sensor_x"_a = 0.0)
       .def(
           "modes",
           [](const OperatingPoint& p, const std::string& axes) {
@@ -562,15 +582,18 @@ PYBIND11_MODULE(_flightsim, m) {
   m.def(
       "trim",
       [](const std::shared_ptr<Aircraft>& aircraft, std::optional<double> altitude,
-         std::optional<double> speed, std::optional<double> mach, double gamma,
+         std::optional<double> speed, std::optional<double> mach, std::optional<double> gamma,
          std::optional<double> turn_rate, std::optional<double> bank,
-         std::optional<double> sideslip, std::optional<double> load_factor) {
-        const TrimArguments args{altitude,  speed, mach,     gamma,
-                                 turn_rate, bank,  sideslip, load_factor};
+         std::optional<double> sideslip, std::optional<double> load_factor, bool glide,
+         std::optional<double> throttle, std::optional<double> mass, std::optional<double> cg,
+         std::optional<double> cg_mac) {
+        const TrimArguments args{altitude, speed,       mach,  gamma,    turn_rate,         bank,
+                                 sideslip, load_factor, glide, throttle, {mass, cg, cg_mac}};
         return WithoutGil([&] { return TrimAircraft(aircraft, args); });
       },
       "aircraft"_a, "altitude"_a, "speed"_a, "mach"_a, "gamma"_a, "turn_rate"_a, "bank"_a,
-      "sideslip"_a, "load_factor"_a);
+      "sideslip"_a, "load_factor"_a, "glide"_a = false, "throttle"_a = py::none(),
+      "mass"_a = py::none(), "cg"_a = py::none(), "cg_mac"_a = py::none());
   m.def(
       "reference", [](const std::shared_ptr<Aircraft>& aircraft) { return Reference(aircraft); },
       "aircraft"_a);

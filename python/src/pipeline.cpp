@@ -1,6 +1,8 @@
 // Every call of the Python module into the flightsim library (see pipeline.hpp).
 #include "pipeline.hpp"
 
+#include <ceres/jet.h>
+
 #include <cmath>
 #include <stdexcept>
 #include <string_view>
@@ -10,6 +12,7 @@
 #include "flightsim/aircraft_file.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/linearize.hpp"
+#include "flightsim/stability_axes.hpp"
 
 namespace flightsim::python {
 
@@ -17,9 +20,13 @@ namespace {
 
 // The library's messages name API fields (TrimRequest::bank, Condition::altitude, ...); a
 // Python user gave keywords of the same names (bank=..., altitude=...), so the prefix goes.
+// Loading::cg_mac is the keyword cg given as a percentage of the mean aerodynamic chord.
 std::string KeywordsForFields(std::string message) {
+  const std::string_view cg_mac = "Loading::cg_mac";
+  for (size_t at = message.find(cg_mac); at != std::string::npos; at = message.find(cg_mac, at))
+    message.replace(at, cg_mac.size(), "cg");
   for (std::string_view prefix :
-       {"TrimRequest::", "Condition::", "SimulationOptions::", "LoopDesign::"})
+       {"TrimRequest::", "Condition::", "SimulationOptions::", "LoopDesign::", "Loading::"})
     for (size_t at = message.find(prefix); at != std::string::npos; at = message.find(prefix, at))
       message.erase(at, prefix.size());
   return message;
@@ -60,14 +67,22 @@ OperatingPoint TrimAircraft(const std::shared_ptr<const Aircraft>& aircraft,
     condition.speed = a.speed;
     condition.mach = a.mach;
   }
-  condition.gamma = a.gamma;
+  condition.gamma = a.gamma.value_or(0.0);
   TrimRequest request;
   request.condition = condition;
+  request.given.gamma = a.gamma.has_value();
   request.turn_rate = a.turn_rate;
   request.bank = a.bank;
   request.sideslip = a.sideslip;
   request.load_factor = a.load_factor;
-  return {aircraft, InKeywords([&] { return TrimAt(*aircraft, request); })};
+  request.glide = a.glide;
+  request.throttle = a.throttle;
+  std::shared_ptr<const Aircraft> loaded = aircraft;  // no copy at the file's loading
+  const Loading& l = a.loading;
+  if (l.mass || l.cg || l.cg_mac)
+    loaded = std::make_shared<const Aircraft>(
+        InKeywords([&] { return AircraftAtLoading(*aircraft, a.loading); }));
+  return {loaded, InKeywords([&] { return TrimAt(*loaded, request); })};
 }
 
 OperatingPoint Reference(const std::shared_ptr<const Aircraft>& aircraft) {
@@ -79,6 +94,26 @@ OperatingPoint Reference(const std::shared_ptr<const Aircraft>& aircraft) {
 
 LinearizedAircraft LinearModel(const OperatingPoint& p, Axes axes) {
   return LinearModelAt(*p.aircraft, p.point, axes);
+}
+
+std::optional<Outputs> OutputsAt(const OperatingPoint& p, const LinearizedAircraft& model,
+                                 double sensor_x) {
+  if (!p.point.trim) return std::nullopt;
+  const TrimResult& trim = *p.point.trim;
+  const LinearizedAircraft body =
+      model.axes == Axes::kBody ? model : LinearModelAt(*p.aircraft, p.point, Axes::kBody);
+  Outputs out{InKeywords([&] { return OutputSignalsAt(body, trim, sensor_x); }), {}};
+  out.C_model = out.body.C;
+  if (model.axes == Axes::kStability) {
+    using Jet = ceres::Jet<double, kNumStates>;
+    StateVector<Jet> x;
+    for (int i = 0; i < kNumStates; ++i) x[i] = Jet(trim.x[i], i);
+    const StateVector<Jet> x_S = StabilityStateFromBody(x, trim.alpha);
+    Eigen::Matrix<double, kNumStates, kNumStates> T;
+    for (int i = 0; i < kNumStates; ++i) T.row(i) = x_S[i].v.transpose();
+    out.C_model = out.body.C * T.inverse();
+  }
+  return out;
 }
 
 ModalAnalysis Analyse(const OperatingPoint& p, Axes axes) {

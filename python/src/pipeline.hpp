@@ -15,7 +15,9 @@
 #include "flightsim/analysis.hpp"
 #include "flightsim/handling_qualities.hpp"
 #include "flightsim/inputs.hpp"
+#include "flightsim/loading.hpp"
 #include "flightsim/loop.hpp"
+#include "flightsim/output_signals.hpp"
 #include "flightsim/simulation.hpp"
 #include "flightsim/state_space.hpp"
 #include "flightsim/transfer.hpp"
@@ -24,11 +26,14 @@
 namespace flightsim::python {
 
 // The keyword arguments of Aircraft.trim (SI, radians). Empty: the file's value (altitude,
-// speed or mach) or not asked for (the trim kinds).
+// speed or mach) or not asked for (the trim kinds, the glide's throttle, the loading).
 struct TrimArguments {
   std::optional<double> altitude, speed, mach;
-  double gamma = 0;
+  std::optional<double> gamma;  // empty: level (0), or solved by a glide
   std::optional<double> turn_rate, bank, sideslip, load_factor;
+  bool glide = false;              // TrimRequest::glide
+  std::optional<double> throttle;  // TrimRequest::throttle, a glide's fixed throttle
+  Loading loading;                 // the mass and centre of mass (AircraftAtLoading)
 };
 
 // A flight about which the aircraft is analysed (the facade's OperatingPoint) and the aircraft.
@@ -51,8 +56,10 @@ struct LoadedFile {
 };
 LoadedFile Load(const std::string& path);
 
-// Trims a file with `aerodynamics` (TrimAt); InputError for a stability-derivatives file and
-// for a bad keyword, named as the Python keyword (`bank`, `load_factor` ...).
+// Trims a file with `aerodynamics` (TrimAt) at the arguments' loading (the operating point then
+// holds the aircraft at that loading); InputError for a stability-derivatives file and for a
+// bad keyword, named as the Python keyword (`bank`, `load_factor`, `cg` for Loading::cg and
+// ::cg_mac ...).
 OperatingPoint TrimAircraft(const std::shared_ptr<const Aircraft>& aircraft,
                             const TrimArguments& arguments);
 
@@ -62,6 +69,18 @@ OperatingPoint Reference(const std::shared_ptr<const Aircraft>& aircraft);
 // LinearModelAt: the numeric linearization at a trim, or the analytic model of a derivatives
 // file (stability axes only).
 LinearizedAircraft LinearModel(const OperatingPoint& point, Axes axes);
+
+// The output signals (OutputSignalsAt: C and D over the 12 body-axes states, nz_sensor at
+// `sensor_x` m ahead of the centre of mass) at a trim, and C in the axes of `model` (the same
+// point's LinearModel): C_S = C_B T^-1 in stability axes, T the Jacobian of
+// StabilityStateFromBody at the trim (exact, by automatic differentiation). Empty without a
+// trim (a derivatives file's reference).
+struct Outputs {
+  OutputSignals body;
+  Eigen::Matrix<double, kNumOutputSignals, kNumStates> C_model;
+};
+std::optional<Outputs> OutputsAt(const OperatingPoint& point, const LinearizedAircraft& model,
+                                 double sensor_x);
 
 // AnalyzeModes and HandlingQualities; CoupledFlightError (an InputError) at a banked, turning
 // or sideslipping trim, whose separate blocks are not the dynamics.
