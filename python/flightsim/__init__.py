@@ -5,10 +5,12 @@ SI units and radians throughout, as in flightsim's files and JSON::
     import flightsim
     ac = flightsim.load("data/b747-cruise.yaml")
     op = ac.trim()                     # OperatingPoint: op.alpha, op.elevator, op.as_dict()
-    lin = op.linearize()               # LinearModel: lin.A, lin.B, lin.to_control()
+    lin = op.linearize()               # LinearModel: lin.A, lin.B, lin.outputs, lin.to_control()
     for mode in op.modes():            # Mode: name, eigenvalue, omega_n, zeta, period, ...
         print(mode.name, mode.omega_n, mode.zeta)
     frame = op.step("elevator", 0.0175, duration=60, model="compare")  # pandas DataFrame
+    glide = flightsim.load("data/ask21.yaml").trim()  # a glide: glide.gamma solved
+    aft = ac.trim(mass=300000, cg=0.5)   # another loading: kg, m aft (or "25%" of the MAC)
 
 Errors: :class:`InputError` (a ``ValueError``: bad file or argument, the command line's exit
 status 1) and :class:`NoSolutionError` (a ``RuntimeError``: no trim, the command line's exit

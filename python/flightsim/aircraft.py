@@ -54,10 +54,12 @@ class Aircraft:
 
     @property
     def name(self):
+        """The file's ``name``."""
         return self._native.name
 
     @property
     def warnings(self):
+        """The reader's non-fatal remarks on the file (the command line's ``warning:`` lines)."""
         return list(self._warnings)
 
     def __repr__(self):
@@ -123,6 +125,7 @@ class OperatingPoint:
 
     @property
     def trimmed(self):
+        """Whether this is a trim (False at a derivatives file's reference)."""
         return self._trim is not None
 
     @property

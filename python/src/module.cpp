@@ -19,6 +19,7 @@
 #include <ctime>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include "flightsim/errors.hpp"
@@ -217,40 +218,67 @@ Attributes (read-only):
     omega_n, zeta, eigenvalue as complex, error).
   verdicts: the MIL-F-8785C verdicts on it (dicts as the JSON's handling_qualities), and
   level: their worst Level (None without the file's flying_qualities).)");
-  mode.def_property_readonly("name", [](const ModeView& v) { return v.mode->name; })
-      .def_property_readonly("block", [](const ModeView& v) { return BlockName(*v.block); })
-      .def_property_readonly("eigenvalue",
-                             [](const ModeView& v) { return v.mode->dimensional.eigenvalue; })
-      .def_property_readonly("eigenvalue_nondimensional",
-                             [](const ModeView& v) { return v.mode->nondimensional.eigenvalue; })
-      .def_property_readonly("omega_n",
-                             [](const ModeView& v) { return Number(v.mode->dimensional.omega_n); })
-      .def_property_readonly("zeta",
-                             [](const ModeView& v) { return Number(v.mode->dimensional.zeta); });
-  for (const auto& [name, figure] : {std::pair<const char*, Figure>{"period", &ModeFigures::period},
-                                     {"time_to_half", &ModeFigures::time_to_half},
-                                     {"time_to_double", &ModeFigures::time_to_double},
-                                     {"cycles_to_half", &ModeFigures::cycles_to_half},
-                                     {"cycles_to_double", &ModeFigures::cycles_to_double},
-                                     {"log_decrement", &ModeFigures::log_decrement}})
+  mode.def_property_readonly(
+          "name", [](const ModeView& v) { return v.mode->name; },
+          "short_period, phugoid, roll, spiral, dutch_roll, or a descriptive name.")
+      .def_property_readonly(
+          "block", [](const ModeView& v) { return BlockName(*v.block); },
+          "\"longitudinal\" or \"lateral\".")
+      .def_property_readonly(
+          "eigenvalue", [](const ModeView& v) { return v.mode->dimensional.eigenvalue; },
+          "The root, 1/s (complex; of a pair the one with positive imaginary part).")
+      .def_property_readonly(
+          "eigenvalue_nondimensional",
+          [](const ModeView& v) { return v.mode->nondimensional.eigenvalue; },
+          "The root in the notes' nondimensional time (2 u0 t / c or 2 u0 t / b).")
+      .def_property_readonly(
+          "omega_n", [](const ModeView& v) { return Number(v.mode->dimensional.omega_n); },
+          "Natural frequency |eigenvalue|, rad/s (notes eq. 5.5).")
+      .def_property_readonly(
+          "zeta", [](const ModeView& v) { return Number(v.mode->dimensional.zeta); },
+          "Damping ratio -Re(eigenvalue) / omega_n (notes eq. 5.5); 0 for a neutral root.");
+  for (const auto& [name, figure, doc] :
+       {std::tuple<const char*, Figure, const char*>{
+            "period", &ModeFigures::period, "2 pi / Im(eigenvalue), s; None for a real root."},
+        {"time_to_half", &ModeFigures::time_to_half,
+         "ln 2 / |Re(eigenvalue)|, s, of a decaying mode (notes eq. 5.6); else None."},
+        {"time_to_double", &ModeFigures::time_to_double,
+         "ln 2 / Re(eigenvalue), s, of a growing mode (notes eq. 5.6); else None."},
+        {"cycles_to_half", &ModeFigures::cycles_to_half,
+         "time_to_half / period (notes eq. 5.7); None where either is."},
+        {"cycles_to_double", &ModeFigures::cycles_to_double,
+         "time_to_double / period (notes eq. 5.7); None where either is."},
+        {"log_decrement", &ModeFigures::log_decrement,
+         "-Re(eigenvalue) period (notes eq. 5.8); None for a real root."}})
     mode.def_property_readonly(
-        name, [figure = figure](const ModeView& v) { return Number(v.mode->dimensional.*figure); });
+        name, [figure = figure](const ModeView& v) { return Number(v.mode->dimensional.*figure); },
+        doc);
   mode.def_property_readonly(
           "nondimensional",
-          [](const ModeView& v) { return NondimensionalDict(v.mode->nondimensional); })
-      .def_property_readonly("eigenvector",
-                             [](ModeView& v) {
-                               if (v.eigenvector.is_none()) {
-                                 py::dict d;
-                                 for (const EigenvectorComponent& c : v.mode->eigenvector)
-                                   d[c.state] = c.value;
-                                 v.eigenvector = d;
-                               }
-                               return v.eigenvector;
-                             })
-      .def_property_readonly("approximations", &ApproximationsOf)
-      .def_property_readonly("verdicts", &VerdictsOf)
-      .def_property_readonly("level", &LevelOf)
+          [](const ModeView& v) { return NondimensionalDict(v.mode->nondimensional); },
+          "omega_n, period, time_to_half, time_to_double in the nondimensional time (a dict).")
+      .def_property_readonly(
+          "eigenvector",
+          [](ModeView& v) {
+            if (v.eigenvector.is_none()) {
+              py::dict d;
+              for (const EigenvectorComponent& c : v.mode->eigenvector) d[c.state] = c.value;
+              v.eigenvector = d;
+            }
+            return v.eigenvector;
+          },
+          "State -> complex component in the notes' nondimensional variables (u_hat, alpha, "
+          "q_hat, theta | beta, p_hat, r_hat, phi, psi, y_E_hat), theta or phi normalised to "
+          "1; built on first access.")
+      .def_property_readonly("approximations", &ApproximationsOf,
+                             "The notes' approximate forms of this mode: dicts of name, "
+                             "equation, mode, omega_n, zeta, eigenvalue (complex) and error "
+                             "(omega_n_relative, zeta_absolute; None without the exact mode).")
+      .def_property_readonly("verdicts", &VerdictsOf,
+                             "The file's MIL-F-8785C verdicts on this mode: dicts as "
+                             "`modes --json`'s handling_qualities.verdicts.")
+      .def_property_readonly("level", &LevelOf,
+                             "The worst Level (1..4) of the verdicts; None without one.")
       .def(
           "as_dict", [](const ModeView& v) { return ModeJson(*v.mode); },
           "The mode's object of `modes --json` (complex numbers as {\"re\", \"im\"}).")

@@ -24,3 +24,12 @@ def test_the_stub_names_exactly_what_the_compiled_module_has():
 def test_every_public_name_has_a_docstring():
     for name in flightsim.__all__:
         assert getattr(flightsim, name).__doc__, name
+
+
+def test_every_public_method_and_property_of_the_classes_has_a_docstring():
+    classes = [getattr(flightsim, name) for name in flightsim.__all__]
+    for cls in (c for c in classes if isinstance(c, type)):
+        for name in (n for n in dir(cls) if not n.startswith("_")):
+            member = getattr(cls, name)
+            if callable(member) or isinstance(member, property):
+                assert member.__doc__, f"{cls.__name__}.{name}"
