@@ -1,6 +1,11 @@
 """Aircraft.trim's glide (glide=, throttle=) and loading (mass=, cg=) against the command line's
 --glide, --throttle, --mass and --cg, through trim, modes and linearize --json."""
 
+import csv
+import io
+import math
+
+import numpy as np
 import pytest
 
 import flightsim
@@ -99,3 +104,24 @@ def test_a_percentage_needs_the_files_configuration():
     with pytest.raises(flightsim.InputError, match="^cg") as error:
         flightsim.load(DATA / "ask21.yaml").trim(cg="25%")
     assert str(error.value) == err.strip().removeprefix("flightsim: ").replace("--cg", "cg")
+
+
+@pytest.mark.parametrize("name,keywords,flags", [GLIDES[0], LOADINGS[0], LOADINGS[4]],
+                         ids=ids([GLIDES[0], LOADINGS[0], LOADINGS[4]]))
+def test_a_step_from_the_glide_or_loading_is_the_clis(name, keywords, flags):
+    # The operating point carries the loaded aircraft into the time response: the same run on
+    # the same grid as the CLI's. 1e-8 of each column's largest magnitude: the CSV's 9
+    # significant digits round by at most 5e-9 of a value (1e-12 absolute for the columns that
+    # are numerical zeros, ~1e-17). The file's own loading is far off (z at 5 s: 27.6 m against
+    # 42.1 m at --cg 30%).
+    status, out, err = run_cli("step", DATA / name, *flags, "--input", "elevator",
+                               "--amplitude", "1", "--duration", "5", "--csv", "-")
+    assert status == 0, err
+    rows = list(csv.DictReader(io.StringIO(out)))
+    frame = flightsim.load(DATA / name).trim(**keywords).step("elevator", math.radians(1),
+                                                                duration=5.0)
+    assert len(frame) == len(rows)
+    for column in rows[0]:
+        expected = np.array([float(r[column]) for r in rows])
+        scale = max(np.abs(expected).max(), 1e-300)
+        assert np.abs(frame[column].to_numpy() - expected).max() <= 1e-8 * scale + 1e-12, column
