@@ -589,17 +589,22 @@ PYBIND11_MODULE(_flightsim, m) {
   m.def(
       "sweep",
       [](const std::shared_ptr<Aircraft>& aircraft, const std::vector<double>& altitudes,
-         const std::vector<double>& speeds, const std::vector<double>& machs, unsigned threads) {
-        const SweepArguments arguments{altitudes, speeds, machs, threads};
+         const std::vector<double>& speeds, const std::vector<double>& machs, unsigned threads,
+         bool glide, std::optional<double> throttle, std::optional<double> mass,
+         std::optional<double> cg, std::optional<double> cg_mac) {
+        const SweepArguments arguments{altitudes,         speeds, machs, threads, glide, throttle,
+                                       {mass, cg, cg_mac}};
         std::vector<SweepPoint> points;
         WithoutGil([&] {
-          SweepAircraft(*aircraft, arguments, [&](const SweepPoint& p) { points.push_back(p); });
+          SweepAircraft(aircraft, arguments, [&](const SweepPoint& p) { points.push_back(p); });
         });
         py::list out;
         for (const SweepPoint& p : points) out.append(SweepPointDict(p));
         return out;
       },
-      "aircraft"_a, "altitudes"_a, "speeds"_a, "machs"_a, "threads"_a = 0);
+      "aircraft"_a, "altitudes"_a, "speeds"_a, "machs"_a, "threads"_a = 0, "glide"_a = false,
+      "throttle"_a = py::none(), "mass"_a = py::none(), "cg"_a = py::none(),
+      "cg_mac"_a = py::none());
   m.def(
       "load",
       [](const std::string& path) {

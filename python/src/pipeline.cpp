@@ -44,6 +44,14 @@ auto InKeywords(F&& call) -> decltype(call()) {
   }
 }
 
+// The aircraft at `loading` (AircraftAtLoading), the file's own (no copy) where it is empty.
+std::shared_ptr<const Aircraft> AtLoading(const std::shared_ptr<const Aircraft>& aircraft,
+                                          const Loading& loading) {
+  if (!loading.mass && !loading.cg && !loading.cg_mac) return aircraft;
+  return std::make_shared<const Aircraft>(
+      InKeywords([&] { return AircraftAtLoading(*aircraft, loading); }));
+}
+
 }  // namespace
 
 LoadedFile Load(const std::string& path) {
@@ -77,11 +85,7 @@ OperatingPoint TrimAircraft(const std::shared_ptr<const Aircraft>& aircraft,
   request.load_factor = a.load_factor;
   request.glide = a.glide;
   request.throttle = a.throttle;
-  std::shared_ptr<const Aircraft> loaded = aircraft;  // no copy at the file's loading
-  const Loading& l = a.loading;
-  if (l.mass || l.cg || l.cg_mac)
-    loaded = std::make_shared<const Aircraft>(
-        InKeywords([&] { return AircraftAtLoading(*aircraft, a.loading); }));
+  const std::shared_ptr<const Aircraft> loaded = AtLoading(aircraft, a.loading);
   return {loaded, InKeywords([&] { return TrimAt(*loaded, request); })};
 }
 
@@ -202,15 +206,18 @@ Eigen::MatrixXd ResponseSignals(const SimulationResult& r) {
   return s;
 }
 
-void SweepAircraft(const Aircraft& aircraft, const SweepArguments& arguments,
+void SweepAircraft(const std::shared_ptr<const Aircraft>& file, const SweepArguments& arguments,
                    const std::function<void(const SweepPoint&)>& sink) {
+  const std::shared_ptr<const Aircraft> aircraft = AtLoading(file, arguments.loading);
   SweepRequest request;
-  request.base = StartCondition(aircraft);
+  request.base = StartCondition(*aircraft);
   request.altitudes = arguments.altitudes;
   request.speeds = arguments.speeds;
   request.machs = arguments.machs;
   request.threads = arguments.threads;
-  InKeywords([&] { Sweep(aircraft, request, sink); });
+  request.trim.glide = arguments.glide;
+  request.trim.throttle = arguments.throttle;
+  InKeywords([&] { Sweep(*aircraft, request, sink); });
 }
 
 }  // namespace flightsim::python

@@ -133,13 +133,16 @@ inline constexpr int kNumResponseSignals = kNumStates + 4 + kNumControls;
 extern const char* const kResponseSignalNames[kNumResponseSignals];
 Eigen::MatrixXd ResponseSignals(const SimulationResult& run);
 
-// Sweep over altitudes x (speeds or machs) at the file's condition, straight flight; each point
-// handed to `sink` in grid order.
+// Sweep over altitudes x (speeds or machs) at the file's condition, straight flight (or a glide)
+// at the loading; each point handed to `sink` in grid order.
 struct SweepArguments {
   std::vector<double> altitudes, speeds, machs;
-  unsigned threads = 0;  // 0: every core
+  unsigned threads = 0;            // 0: every core
+  bool glide = false;              // TrimRequest::glide
+  std::optional<double> throttle;  // TrimRequest::throttle
+  Loading loading;                 // AircraftAtLoading
 };
-void SweepAircraft(const Aircraft& aircraft, const SweepArguments& arguments,
+void SweepAircraft(const std::shared_ptr<const Aircraft>& aircraft, const SweepArguments& arguments,
                    const std::function<void(const SweepPoint&)>& sink);
 
 }  // namespace flightsim::python

@@ -26,11 +26,42 @@ def test_a_mach_sweep_at_the_file_altitude_equals_the_cli_json():
     assert_json_equal(flightsim.sweep(B747, mach=[0.6, 0.7, 0.8]), expected)
 
 
+CESSNA = DATA / "cessna172.yaml"
+# Glides and loadings at every point: the Python keywords and the CLI's flags.
+FLIGHTS = [
+    ({"glide": True}, ["--glide"]),
+    ({"throttle": 0.2, "mass": 900.0}, ["--throttle", "0.2", "--mass", "900"]),
+    ({"cg": "30%"}, ["--cg", "30%"]),
+    ({"cg": -0.1, "mass": 1200.0}, ["--cg", "-0.1", "--mass", "1200"]),
+]
+
+
+def expected_flight_points(flags):
+    return cli_json("sweep", CESSNA, "--altitude", "0:2000:2000", "--speed", "45:55:10",
+                    *flags)["points"]
+
+
+@pytest.mark.parametrize("keywords,flags", FLIGHTS, ids=["".join(f) for _, f in FLIGHTS])
+def test_a_sweep_of_glides_or_at_a_loading_equals_the_cli_json(keywords, flags):
+    points = flightsim.sweep(CESSNA, altitude=[0.0, 2000.0], speed=[45.0, 55.0], **keywords)
+    assert_json_equal(points, expected_flight_points(flags))
+
+
+def test_the_aircraft_without_engines_sweeps_glides():
+    expected = cli_json("sweep", DATA / "ask21.yaml", "--altitude", "0:1000:1000", "--speed",
+                        "25:30:5")["points"]
+    points = flightsim.sweep(DATA / "ask21.yaml", altitude=[0.0, 1000.0], speed=[25.0, 30.0])
+    assert all(p["condition"]["gamma"] < 0 for p in points)
+    assert_json_equal(points, expected)
+
+
 def test_bad_sweeps_are_input_errors():
     with pytest.raises(flightsim.InputError, match="speed"):
         flightsim.sweep(B747, altitude=[0.0], speed=[200.0], mach=[0.6])
     with pytest.raises(flightsim.InputError):
         flightsim.sweep(DATA / "b747-derivatives.yaml", altitude=[0.0], speed=[200.0])
+    with pytest.raises(flightsim.InputError, match="^cg must be within"):
+        flightsim.sweep(CESSNA, altitude=[0.0], speed=[50.0], cg=2.0)
 
 
 def test_the_dask_sweep_equals_the_cli_json_in_grid_order():
@@ -39,4 +70,9 @@ def test_the_dask_sweep_equals_the_cli_json_in_grid_order():
                                   dashboard_address=None) as cluster, \
             distributed.Client(cluster) as client:
         points = flightsim.sweep(B747, altitude=ALTITUDES, speed=SPEEDS, client=client)
+        keywords, flags = FLIGHTS[1]
+        flight = flightsim.sweep(CESSNA, altitude=[0.0, 2000.0], speed=[45.0, 55.0],
+                                 client=client, **keywords)
     assert_json_equal(points, expected_points())
+    # The glide and loading keywords reach the workers.
+    assert_json_equal(flight, expected_flight_points(flags))
