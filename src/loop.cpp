@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iterator>
 #include <string>
 
 #include "flightsim/errors.hpp"
 #include "flightsim/types.hpp"
+#include "loop_contour.hpp"
 
 namespace flightsim {
 namespace {
@@ -27,6 +29,46 @@ int IndexOf(const std::vector<std::string>& names, const std::string& name) {
 }
 
 }  // namespace
+
+namespace detail {
+
+double ArgumentChangeAlongContour(const std::function<Complex(Complex)>& f, double sigma0,
+                                  double w_max) {
+  // Each step of the grid is subdivided until the argument moves by less than 0.3 rad.
+  double total = 0.0;
+  struct Step {
+    double w0, w1;
+    Complex f0, f1;
+    int depth;
+  };
+  std::vector<Step> stack;
+  const std::vector<double> grid = LogSpace(1e-3 * sigma0, w_max, 20 * 16 + 1);
+  auto at = [&](double w) { return f(Complex(sigma0, w)); };
+  double w_prev = 0.0;
+  Complex f_prev = at(0.0);
+  for (double w : grid) {
+    const Complex fw = at(w);
+    stack.push_back({w_prev, w, f_prev, fw, 0});
+    while (!stack.empty()) {
+      const Step s = stack.back();
+      stack.pop_back();
+      const double d = std::arg(s.f1 / s.f0);
+      if (std::abs(d) < 0.3 || s.depth >= 40) {
+        total += d;
+        continue;
+      }
+      const double wm = s.w0 == 0.0 ? 0.5 * s.w1 : std::sqrt(s.w0 * s.w1);
+      const Complex fm = at(wm);
+      stack.push_back({wm, s.w1, fm, s.f1, s.depth + 1});  // popped after the first half
+      stack.push_back({s.w0, wm, s.f0, fm, s.depth + 1});
+    }
+    w_prev = w;
+    f_prev = fw;
+  }
+  return total;
+}
+
+}  // namespace detail
 
 Compensator MakeCompensator(const LoopDesign& d) {
   for (double k : {d.kp, d.ki, d.kd}) {
@@ -305,37 +347,9 @@ NyquistCount NyquistCriterion(const HessenbergRealization& h, const TransferFunc
     if (p.real() > sigma0) ++count.open_loop_unstable;
   // arg(1 + L) along s = sigma0 + i w, w from 0 to far above every root (where L has fallen to
   // its direct term); the lower half of the contour is the mirror image, so the whole change is
-  // twice this one. Each step is subdivided until the argument moves by less than 0.3 rad.
-  auto one_plus_l = [&](double w) { return 1.0 + EvaluateTransferFunction(h, Complex(sigma0, w)); };
-  double total = 0.0;
-  struct Step {
-    double w0, w1;
-    Complex f0, f1;
-    int depth;
-  };
-  std::vector<Step> stack;
-  const std::vector<double> grid = LogSpace(1e-3 * sigma0, 1e4 * scale, 20 * 16 + 1);
-  double w_prev = 0.0;
-  Complex f_prev = one_plus_l(0.0);
-  for (double w : grid) {
-    const Complex f = one_plus_l(w);
-    stack.push_back({w_prev, w, f_prev, f, 0});
-    while (!stack.empty()) {
-      const Step s = stack.back();
-      stack.pop_back();
-      const double d = std::arg(s.f1 / s.f0);
-      if (std::abs(d) < 0.3 || s.depth >= 40) {
-        total += d;
-        continue;
-      }
-      const double wm = s.w0 == 0.0 ? 0.5 * s.w1 : std::sqrt(s.w0 * s.w1);
-      const Complex fm = one_plus_l(wm);
-      stack.push_back({wm, s.w1, fm, s.f1, s.depth + 1});  // popped after the first half
-      stack.push_back({s.w0, wm, s.f0, fm, s.depth + 1});
-    }
-    w_prev = w;
-    f_prev = f;
-  }
+  // twice this one.
+  const double total = detail::ArgumentChangeAlongContour(
+      [&](Complex s) { return 1.0 + EvaluateTransferFunction(h, s); }, sigma0, 1e4 * scale);
   // Counter-clockwise change 2 total = -2 pi (Z - P) for the clockwise contour: N = Z - P.
   count.encirclements = static_cast<int>(std::lround(-2.0 * total / (2.0 * kPi)));
   count.closed_loop_unstable = count.encirclements + count.open_loop_unstable;

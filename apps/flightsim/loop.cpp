@@ -15,6 +15,7 @@
 #include "flightsim/analysis.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/loop_simulation.hpp"
+#include "loop_spec.hpp"
 #include "output_file.hpp"
 #include "plot.hpp"
 #include "plot_charts.hpp"
@@ -35,6 +36,7 @@ struct Options {
   std::string csv, plot;
   bool nonlinear = false;
   double duration = 30, rate = 20;
+  std::string spec;  // --spec FILE: the general loop (loop_spec.cpp) instead of --input/--pid
 };
 
 using Measure = std::vector<std::pair<std::string, double>>;
@@ -348,20 +350,26 @@ void AddLoopCommand(CLI::App& app) {
       "loop", "Closed loop with a PID controller: poles, margins, Nyquist/Nichols, responses");
   AddCommonOptions(cmd, o->common);
   AddTrimOptions(cmd, o->trim);
-  cmd->add_option("--input", o->input,
-                  "Control the loop drives: elevator, throttle, aileron, rudder")
-      ->required();
+  // --input and --pid are required unless --spec is given (checked in the callback).
+  auto* input = cmd->add_option("--input", o->input,
+                                "Control the loop drives: elevator, throttle, aileron, rudder");
   auto* out = cmd->add_option("--output", o->output,
                               "Measured signal: u, w, q, theta, alpha, V, v, p, r, phi, psi, beta");
   auto* meas =
       cmd->add_option("--measure", o->measure,
                       "Measured combination SIGNAL=GAIN,... of one block (e.g. q=1,theta=0.5)");
   out->excludes(meas);
-  cmd->add_option("--pid", o->pid,
-                  "KP,KI,KD: J(s) = KI/s + KP + KD s/(tau_d s + 1), SI per rad of error")
-      ->delimiter(',')
-      ->expected(3)
-      ->required();
+  auto* pid =
+      cmd->add_option("--pid", o->pid,
+                      "KP,KI,KD: J(s) = KI/s + KP + KD s/(tau_d s + 1), SI per rad of error")
+          ->delimiter(',')
+          ->expected(3);
+  cmd->add_option("--spec", o->spec,
+                  "General loop of a spec file (docs/cli/loop-spec.md) instead of --input/--pid")
+      ->excludes(input)
+      ->excludes(pid)
+      ->excludes(out)
+      ->excludes(meas);
   cmd->add_option("--derivative-filter", o->design.derivative_filter,
                   "tau_d of the derivative filter s/(tau_d s + 1), s (default 0.01)");
   cmd->add_option("--sensor-gain", o->design.sensor_gain, "Sensor gain k_s (default 1)");
@@ -388,6 +396,10 @@ void AddLoopCommand(CLI::App& app) {
   cmd->add_option("--duration", o->duration, "Nonlinear run, s (default 30)");
   cmd->add_option("--rate", o->rate, "Nonlinear output samples per second, Hz (default 20)");
   cmd->callback([o] {
+    if (!o->spec.empty())
+      return RunLoopSpec(o->common, o->trim, {o->spec, o->nonlinear, o->duration, o->rate, o->csv});
+    if (o->input.empty()) throw CLI::RequiredError("--input");
+    if (o->pid.empty()) throw CLI::RequiredError("--pid");
     if ((o->csv == "-") + (o->plot == "-") + o->common.json > 1)
       throw InputError("--csv -, --plot - and --json all write on stdout: choose one");
     if (o->output.empty() && o->measure.empty())
