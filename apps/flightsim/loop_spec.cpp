@@ -63,9 +63,10 @@ std::string GainTable(const std::string& title, const Eigen::MatrixXd& g,
   s += "\n";
   for (int i = 0; i < g.rows(); ++i) {
     s += fmt::format("  {:<12}", rows[i]);
-    for (int j = 0; j < g.cols(); ++j)
-      s += std::isfinite(g(i, j)) ? fmt::format(" {:13.6g}", g(i, j))
-                                  : fmt::format(" {:>13}", "inf");
+    for (int j = 0; j < g.cols(); ++j) {
+      const double v = std::abs(g(i, j)) < 1e-12 * scale ? 0.0 : g(i, j);
+      s += std::isfinite(v) ? fmt::format(" {:13.6g}", v) : fmt::format(" {:>13}", "inf");
+    }
     s += "\n";
   }
   return s;
