@@ -41,7 +41,7 @@ TEST(CliLinearize, DerivativeFileGivesTheAnalyticModel) {
 
 TEST(CliLinearize, CsvWritesSixMatrices) {
   const std::string dir = ::testing::TempDir();
-  const CliResult r = RunCli("linearize " + Data("navion.yaml") + " --axes body --csv " + dir);
+  const CliResult r = RunCli("linearize " + Data("navion.yaml") + " --axes body --csv-dir " + dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(Has(r.out, "A full (body axes)")) << r.out;
   const std::string a_lon = ReadAll(dir + "/A_lon.csv");
@@ -58,7 +58,7 @@ TEST(CliLinearize, CsvWritesSixMatrices) {
 
 TEST(CliLinearize, BadInput) {
   ExpectCliError("linearize " + Data("navion.yaml") + " --axes wind", 1, "--axes");
-  const CliResult dir = RunCli("linearize " + Data("navion.yaml") + " --csv /nonexistent/dir");
+  const CliResult dir = RunCli("linearize " + Data("navion.yaml") + " --csv-dir /nonexistent/dir");
   EXPECT_EQ(dir.status, 1);
   EXPECT_TRUE(Has(dir.err, "/nonexistent/dir/A_full.csv")) << dir.err;
   const CliResult notrim = RunCli("linearize " + Data("b747-cruise.yaml") + " --load-factor 2");

@@ -329,7 +329,7 @@ TEST(OutputsNames, EmptyAndDirectoryNamesAreRefused) {
             "--csv: an output name must not be empty (see --help)"},
            {Args({"step", nav, "--plot", ""}, kElevatorStep),
             "--plot: an output name must not be empty (see --help)"},
-           {{"linearize", nav, "--csv", ""}, "--csv: an output name must not be empty"},
+           {{"linearize", nav, "--csv-dir", ""}, "--csv-dir: an output name must not be empty"},
            {Args({"step", nav, "--csv", "d/"}, kElevatorStep),
             "cannot write 'd/': the name ends in '/', which makes it a directory"},
            {Args({"step", nav, "--csv", "d"}, kElevatorStep), "cannot write 'd': Is a directory"},
@@ -351,14 +351,14 @@ TEST(OutputsTransaction, AFailedCommandLeavesNoOutput) {
                               dir.string()}),
                      1, "cannot write '/nonexistent/x.svg': No such file or directory");
   EXPECT_TRUE(Entries(dir).empty());
-  // linearize --csv DIR with DIR/A_lon.csv a directory: no A_full.csv, B_full.csv.
+  // linearize --csv-dir DIR with DIR/A_lon.csv a directory: no A_full.csv, B_full.csv.
   fs::create_directories(dir / "m" / "A_lon.csv");
-  ExpectOneLineError(Execute({{"linearize", nav, "--csv", "m"}, dir.string()}), 1,
+  ExpectOneLineError(Execute({{"linearize", nav, "--csv-dir", "m"}, dir.string()}), 1,
                      "cannot write 'm/A_lon.csv': Is a directory");
   EXPECT_EQ(Entries(dir / "m"), std::vector<std::string>{"A_lon.csv"});
   // The same command without the obstacle writes all six.
   fs::remove(dir / "m" / "A_lon.csv");
-  EXPECT_EQ(Execute({{"linearize", nav, "--csv", "m"}, dir.string()}).status, 0);
+  EXPECT_EQ(Execute({{"linearize", nav, "--csv-dir", "m"}, dir.string()}).status, 0);
   EXPECT_EQ(Entries(dir / "m"), (std::vector<std::string>{"A_full.csv", "A_lat.csv", "A_lon.csv",
                                                           "B_full.csv", "B_lat.csv", "B_lon.csv"}));
 }
@@ -422,7 +422,7 @@ TEST(OutputsMessages, EchoedControlCharactersAreEscaped) {
 
 // --- 6. signals -------------------------------------------------------------------------------
 
-// linearize --csv DIR stages six files; B_lat.csv, the last, is a FIFO, whose open blocks until
+// linearize --csv-dir DIR stages six files; B_lat.csv, the last, is a FIFO, whose open blocks until
 // a reader comes. While it blocks the other five are temporaries; the signal removes them all.
 TEST(OutputsSignals, ASignalDuringTheWritesRemovesTheTemporaries) {
   struct Case {
@@ -436,7 +436,7 @@ TEST(OutputsSignals, ASignalDuringTheWritesRemovesTheTemporaries) {
     const fs::path dir = ScratchDir("signal");
     ASSERT_EQ(::mkfifo((dir / "B_lat.csv").c_str(), 0644), 0);
     const std::string out = Capture("out"), err = Capture("err");
-    const pid_t pid = Start({{"linearize", Data("navion.yaml"), "--csv", dir.string()}}, out, err);
+    const pid_t pid = Start({{"linearize", Data("navion.yaml"), "--csv-dir", dir.string()}}, out, err);
     // Wait (up to 60 s on a loaded machine) for the five temporaries.
     for (int i = 0; i < 6000 && Entries(dir).size() < 6; ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));

@@ -153,6 +153,7 @@ void AddCgSweepCommand(CLI::App& app) {
       "Neutral point, static margin, trim elevator and the exact longitudinal roots against "
       "the cg (from the file's configuration)");
   AddCommonOptions(cmd, opts->common);
+  AddUnitsOption(cmd);
   cmd->add_option("--cg", opts->cg, "FIRST:LAST:STEP cg positions h, fractions of c")
       ->capture_default_str();
   cmd->add_option("--plot", opts->plot,

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "flag_vocabulary.hpp"
 #include "flightsim/aircraft.hpp"
 #include "flightsim/analysis.hpp"
 #include "flightsim/condition.hpp"
@@ -32,6 +33,10 @@ struct CommonOptions {
 // command.
 void AddCommonOptions(CLI::App* command, CommonOptions& options);
 
+// Adds --units si|imperial (the tables' units, units.hpp's SetTableUnits) to a command whose
+// every table converts its values (InTableUnits).
+void AddUnitsOption(CLI::App* command);
+
 struct Case {
   Aircraft aircraft;
   Condition condition;         // StartCondition with the command line's overrides
@@ -54,7 +59,8 @@ struct TrimOptions {
   bool glide = false;              // --glide
   std::optional<double> throttle;  // --throttle: a glide at this fixed throttle
 };
-void AddTrimOptions(CLI::App* command, TrimOptions& options);
+// `loading`: false for a command that defines --mass and --cg itself (sweep's ranges).
+void AddTrimOptions(CLI::App* command, TrimOptions& options, bool loading = true);
 // LoadCase with the aircraft at the loading of `trim` (AircraftAtLoading; a
 // ReferenceConditionError comes out naming the flag).
 Case LoadCase(const CommonOptions& options, const TrimOptions& trim);
@@ -65,9 +71,6 @@ TrimRequest MakeTrimRequest(const Case& c, const TrimOptions& options);
 // flag (ReferenceConditionError, its API field mapped to the flag).
 OperatingPoint OperatingPointOf(const Case& c, const TrimOptions& trim);
 
-// The command-line flag of an API field a ReferenceConditionError names ("TrimRequest::bank":
-// "--bank"; "axes": "--axes body").
-std::string FlagOfField(const std::string& field);
 // Calls f(); a ReferenceConditionError comes out as an InputError whose message starts with
 // the flag instead of the field.
 template <typename F>

@@ -14,8 +14,20 @@
 #include "flightsim/types.hpp"
 #include "output_file.hpp"
 #include "printable.hpp"
+#include "units.hpp"
 
 namespace flightsim::cli {
+
+void AddUnitsOption(CLI::App* cmd) {
+  cmd->add_option_function<std::string>(
+         "--units",
+         [](const std::string& units) {
+           SetTableUnits(units == "imperial" ? UnitSystem::kImperial : UnitSystem::kSi);
+         },
+         "Units of the tables: si (default) or imperial (ft, kt, lbf, slug, slug ft^2; JSON and "
+         "CSV stay SI)")
+      ->check(CLI::IsMember({"si", "imperial"}));
+}
 
 void AddCommonOptions(CLI::App* cmd, CommonOptions& o) {
   cmd->add_option("aircraft", o.aircraft_path, "Aircraft file (YAML)")->required();
@@ -74,7 +86,7 @@ void ApplyConditionFlags(const CommonOptions& o, Condition& condition) {
   if (o.gamma_deg) condition.gamma = *o.gamma_deg * kDegToRad;
 }
 
-void AddTrimOptions(CLI::App* cmd, TrimOptions& o) {
+void AddTrimOptions(CLI::App* cmd, TrimOptions& o, bool loading) {
   auto* turn = cmd->add_option("--turn-rate", o.turn_rate_deg,
                                "Coordinated level turn (beta = 0) at this rate, deg/s");
   auto* bank =
@@ -89,7 +101,7 @@ void AddTrimOptions(CLI::App* cmd, TrimOptions& o) {
                 "Glide: the flight-path angle solved, the throttle fixed (0, or --throttle)");
   cmd->add_option("--throttle", o.throttle,
                   "Glide at this fixed throttle (0..1), the flight-path angle solved");
-  AddLoadingOptions(cmd, o.loading);
+  if (loading) AddLoadingOptions(cmd, o.loading);
 }
 
 Case LoadCase(const CommonOptions& options, const TrimOptions& trim) {
@@ -114,28 +126,6 @@ TrimRequest MakeTrimRequest(const Case& c, const TrimOptions& o) {
 
 OperatingPoint OperatingPointOf(const Case& c, const TrimOptions& trim) {
   return InFlagTerms([&] { return TrimAt(c.aircraft, MakeTrimRequest(c, trim)); });
-}
-
-std::string FlagOfField(const std::string& field) {
-  static const std::pair<const char*, const char*> kFlags[] = {
-      {"Condition::altitude", "--altitude"},
-      {"Condition::density", "--altitude"},
-      {"Condition::mach", "--mach"},
-      {"Condition::speed", "--speed"},
-      {"Condition::gamma", "--gamma"},
-      {"TrimRequest::turn_rate", "--turn-rate"},
-      {"TrimRequest::bank", "--bank"},
-      {"TrimRequest::sideslip", "--sideslip"},
-      {"TrimRequest::load_factor", "--load-factor"},
-      {"Loading::mass", "--mass"},
-      {"Loading::cg", "--cg"},
-      {"Loading::cg_mac", "--cg"},
-      {"TrimRequest::glide", "--glide"},
-      {"TrimRequest::throttle", "--throttle"},
-      {"axes", "--axes body"}};
-  for (const auto& [api, flag] : kFlags)
-    if (field == api) return flag;
-  return field;
 }
 
 void WriteConditionJson(JsonWriter& json, const FlightCondition& fc) {
@@ -177,10 +167,10 @@ void BeginCaseJson(JsonWriter& json, const std::string& aircraft_name,
 }
 
 std::string ConditionText(const FlightCondition& fc) {
-  return fmt::format(
-      "condition  altitude {:.1f} m, speed {:.2f} m/s, Mach {:.4f}, density {:.5f} kg/m^3, "
-      "gamma {:.2f} deg\n",
-      fc.altitude, fc.speed, fc.mach, fc.density, fc.gamma / kDegToRad);
+  return "condition  altitude " + TableValue(fc.altitude, "m", 1) + ", speed " +
+         TableValue(fc.speed, "m/s", 2) + fmt::format(", Mach {:.4f}, density ", fc.mach) +
+         TableValue(fc.density, "kg/m^3", 5) +
+         fmt::format(", gamma {:.2f} deg\n", fc.gamma / kDegToRad);
 }
 
 namespace {
@@ -203,7 +193,7 @@ std::string TrimText(const TrimResult& t) {
   s += fmt::format("  aileron      {:10.4f} deg\n", deg(t.aileron));
   s += fmt::format("  rudder       {:10.4f} deg\n", deg(t.rudder));
   s += fmt::format("  throttle     {:10.4f}\n", Display(t.throttle));
-  s += fmt::format("  thrust       {:10.1f} N\n", t.thrust);
+  s += "  thrust       " + TableValue(t.thrust, "N", 1, 10) + "\n";
   s += fmt::format("  turn rate    {:10.4f} deg/s\n", deg(t.turn_rate));
   s += fmt::format("  load factor  {:10.4f}\n", t.load_factor);
   if (t.glide && t.condition.gamma < 0)  // L/D of a power-off glide; with thrust, distance/height

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -13,6 +14,8 @@
 #include "commands.hpp"
 #include "derivs_configuration.hpp"
 #include "flightsim/analysis.hpp"
+#include "round_off.hpp"
+#include "units.hpp"
 
 namespace flightsim::cli {
 
@@ -27,6 +30,7 @@ void AddDerivsCommand(CLI::App& app) {
       "derivs", "Stability and control derivatives at trim (nondimensional and dimensional)");
   AddCommonOptions(cmd, opts->common);
   AddTrimOptions(cmd, opts->trim);
+  AddUnitsOption(cmd);
   cmd->add_flag("--from-configuration", opts->from_configuration,
                 "The estimates of the file's `configuration` block (notes ch. 4) instead");
   cmd->callback([opts] {
@@ -62,19 +66,33 @@ void AddDerivsCommand(CLI::App& app) {
     }
     std::string out = c.aircraft.name + "\n" + ConditionText(tc.condition);
     out += tc.trim ? TrimText(*tc.trim) : "derivatives  from the file (no trim)\n";
-    out += fmt::format(
-        "reference  stability axes, u0 {:.2f} m/s, theta0 {:.4f} deg, density {:.5f} kg/m^3, "
-        "Cw0 {:.5f}, CL0 {:.5f}, CD0 {:.5f}\n",
-        ref.u0, std::abs(ref.theta0) < 5e-11 ? 0.0 : ref.theta0 / kDegToRad, ref.rho, ref.Cw0,
-        set.nondimensional.CL0, set.nondimensional.CD0);
+    out += "reference  stability axes, u0 " + TableValue(ref.u0, "m/s", 2) +
+           fmt::format(", theta0 {:.4f} deg, density ",
+                       std::abs(ref.theta0) < 5e-11 ? 0.0 : ref.theta0 / kDegToRad) +
+           TableValue(ref.rho, "kg/m^3", 5) +
+           fmt::format(", Cw0 {:.5f}, CL0 {:.5f}, CD0 {:.5f}\n", ref.Cw0, set.nondimensional.CL0,
+                       set.nondimensional.CD0);
+    // Round-off prints as 0: a nondimensional derivative below 1e-12 of its group's largest, a
+    // dimensional one below 1e-12 of its group's largest in the same unit.
+    auto scale = [&rows](const DerivativeRow& of, bool dimensional) {
+      double largest = 0;
+      for (const DerivativeRow& r : rows)
+        if (r.group == of.group && (!dimensional || r.unit == of.unit))
+          largest = std::max(largest,
+                             std::abs(dimensional ? r.dimensional_value : r.nondimensional_value));
+      return largest;
+    };
     std::string group;
     for (const DerivativeRow& r : rows) {
       if (r.group != group) {
         group = r.group;
         out += fmt::format("\n{:<14} {:>13}   {:<7} {:>14}\n", group, "nondim.", "", "dimensional");
       }
+      const Shown dimensional =
+          InTableUnits(WithoutRoundOff(r.dimensional_value, scale(r, true)), r.unit);
       out += fmt::format("  {:<12} {:>13.6g}   {:<7} {:>14.6g} {}\n", r.nondimensional,
-                         r.nondimensional_value, r.dimensional, r.dimensional_value, r.unit);
+                         WithoutRoundOff(r.nondimensional_value, scale(r, false)), r.dimensional,
+                         dimensional.value, dimensional.unit);
     }
     std::cout << out;
   });

@@ -12,11 +12,20 @@ namespace {
 struct Word {
   std::string_view field;  // as the library writes it
   std::string_view flag;   // as the command line writes it
+  // Whether a message's text is rewritten (false: a field a ReferenceConditionError names, too
+  // common a word to replace in a sentence: "axes").
+  bool in_text = true;
 };
 
-// Every API field a library message names, with the flag that sets it. Longer fields first
-// where one is the start of another (ModalFreeResponse(duration, rate) before its parts).
+// Every API field a library message or a ReferenceConditionError names, with the flag that
+// sets it. Longer fields first where one is the start of another (ModalFreeResponse(duration,
+// rate) before its parts).
 constexpr Word kVocabulary[] = {
+    {"Condition::altitude", "--altitude"},
+    {"Condition::density", "--altitude"},
+    {"Condition::mach", "--mach"},
+    {"Condition::speed", "--speed"},
+    {"axes", "--axes body", false},
     {"TrimRequest::turn_rate", "--turn-rate"},
     {"TrimRequest::bank", "--bank"},
     {"TrimRequest::sideslip", "--sideslip"},
@@ -98,8 +107,15 @@ std::string InCliWords(const std::string& message, const CLI::App& app) {
     if (given.empty()) ReplaceAll(s, std::string(a.fields) + ": ", "");
     ReplaceAll(s, a.fields, given);
   }
-  for (const Word& w : kVocabulary) ReplaceAll(s, w.field, std::string(w.flag));
+  for (const Word& w : kVocabulary)
+    if (w.in_text) ReplaceAll(s, w.field, std::string(w.flag));
   return s;
+}
+
+std::string FlagOfField(const std::string& field) {
+  for (const Word& w : kVocabulary)
+    if (w.field == field) return std::string(w.flag);
+  return field;
 }
 
 }  // namespace flightsim::cli

@@ -18,4 +18,8 @@ namespace flightsim::cli {
 // its ": " when none of them was given.
 std::string InCliWords(const std::string& message, const CLI::App& app);
 
+// The command-line flag of an API field a ReferenceConditionError names ("TrimRequest::bank":
+// "--bank"; "axes": "--axes body"), from the same table; the field itself when it has none.
+std::string FlagOfField(const std::string& field);
+
 }  // namespace flightsim::cli

@@ -1,5 +1,5 @@
 // flightsim linearize: A and B at trim (numeric, full and decoupled), or the analytic model of
-// a stability-derivative file; table, --json, --csv DIR.
+// a stability-derivative file; table, --json, --csv-dir DIR.
 #include "flightsim/linearize.hpp"
 
 #include <fmt/format.h>
@@ -18,6 +18,7 @@
 #include "flightsim/errors.hpp"
 #include "flightsim/output_signals.hpp"
 #include "output_file.hpp"
+#include "round_off.hpp"
 
 namespace flightsim::cli {
 namespace {
@@ -42,9 +43,6 @@ std::string ColumnLabel(const NamedMatrix& m, int j) {
                          : fmt::format("{} [{}]", kStateNames[k], kStateUnits[k]);
 }
 
-// Below this fraction of its row's largest entry a table entry is round-off (issue 12).
-constexpr double kRoundOff = 1e-12;
-
 std::string MatrixText(const NamedMatrix& m) {
   std::string s = m.title + "\n" + fmt::format("  {:<16}", "d/dt of");
   for (size_t j = 0; j < m.cols.size(); ++j) s += fmt::format(" {:>15}", ColumnLabel(m, j));
@@ -52,12 +50,11 @@ std::string MatrixText(const NamedMatrix& m) {
   for (size_t i = 0; i < m.rows.size(); ++i) {
     s += fmt::format("  {:<16}",
                      fmt::format("{} [{}]", kStateNames[m.rows[i]], kStateUnits[m.rows[i]]));
-    // Round-off prints as 0: an entry below 1e-12 of the row's largest (the central
-    // differences' noise is ~1e-10 of each derivative, but exact zeros come out ~1e-16 of it).
+    // Round-off prints as 0: an entry below 1e-12 of the row's largest.
     const double scale = m.M.row(static_cast<Eigen::Index>(i)).cwiseAbs().maxCoeff();
     for (size_t j = 0; j < m.cols.size(); ++j) {
       const double v = m.M(i, j);
-      s += fmt::format(" {:>15.5e}", std::abs(v) < kRoundOff * scale ? 0.0 : v);
+      s += fmt::format(" {:>15.5e}", WithoutRoundOff(v, scale));
     }
     s += "\n";
   }
@@ -156,6 +153,7 @@ void AddLinearizeCommand(CLI::App& app) {
     TrimOptions trim;
     std::string axes = "stability";
     std::optional<std::string> csv_dir;
+    std::optional<std::string> csv;  // the one-file flag of the other commands: refused here
     std::optional<double> sensor_x;
   };
   auto opts = std::make_shared<Options>();
@@ -165,12 +163,17 @@ void AddLinearizeCommand(CLI::App& app) {
   AddTrimOptions(cmd, opts->trim);
   cmd->add_option("--axes", opts->axes, "Axes of the perturbations: stability (default) or body")
       ->check(CLI::IsMember({"stability", "body"}));
-  cmd->add_option("--csv", opts->csv_dir,
+  cmd->add_option("--csv-dir", opts->csv_dir,
                   "Write A_full.csv, B_full.csv, A_lon.csv, B_lon.csv, A_lat.csv, B_lat.csv "
                   "into this existing directory");
+  // Not in --help: `--csv` is one file everywhere else; here it only says what to write.
+  cmd->add_option("--csv", opts->csv)->group("");
   cmd->add_option("--sensor-x", opts->sensor_x,
                   "Body x of the nz_sensor output, m ahead of the centre of mass (--json)");
   cmd->callback([opts] {
+    if (opts->csv)
+      throw InputError("--csv: linearize writes six files (A_full.csv ... B_lat.csv): give the "
+                       "directory with --csv-dir DIR");
     if (opts->sensor_x && !opts->common.json)
       throw InputError("--sensor-x: the output signals (C, D) are written with --json only");
     const Case c = LoadCase(opts->common, opts->trim);
@@ -223,7 +226,7 @@ void AddLinearizeCommand(CLI::App& app) {
       out += "\nlongitudinal and lateral blocks not printed: this trim couples them (cross terms " +
              FormatNumber(coupling) +
              " of the blocks'), and they are the aircraft's dynamics only in symmetric "
-             "wings-level flight (straight, climb or pull-up); --json and --csv still give them\n";
+             "wings-level flight (straight, climb or pull-up); --json and --csv-dir still give them\n";
     std::cout << out;
   });
 }

@@ -4,6 +4,7 @@
 
 #include "flightsim/errors.hpp"
 #include "flightsim/number_text.hpp"
+#include "range.hpp"
 #include "units.hpp"
 
 namespace flightsim::cli {
@@ -16,20 +17,42 @@ void AddLoadingOptions(CLI::App* cmd, LoadingOptions& o) {
                   "chord aft of its leading edge");
 }
 
+CgText SplitCgPercent(const std::string& text) {
+  for (const char* suffix : {"%MAC", "%mac", "%"}) {
+    const std::string s(suffix);
+    if (text.size() > s.size() && text.compare(text.size() - s.size(), s.size(), s) == 0)
+      return {text.substr(0, text.size() - s.size()), true};
+  }
+  return {text, false};
+}
+
+CgValues ParseCgRange(const std::string& text, double max_values) {
+  if (!SplitCgPercent(text).percent) return {ParseRange("--cg", text, max_values), false};
+  // Percent: every piece a plain decimal percentage, its own % suffix optional.
+  std::string numbers;
+  for (std::size_t begin = 0;;) {
+    const std::size_t colon = text.find(':', begin);
+    const std::string piece = SplitCgPercent(text.substr(begin, colon - begin)).number;
+    if (!IsDecimalNumber(piece))
+      throw InputError("--cg: '" + text +
+                       "' in %MAC must be P or START:STOP:STEP of plain percentages of the mean "
+                       "aerodynamic chord (20:35:5%MAC)");
+    numbers += (numbers.empty() ? "" : ":") + piece;
+    if (colon == std::string::npos) break;
+    begin = colon + 1;
+  }
+  CgValues cg{ParseRange("--cg", numbers, max_values), true};
+  for (double& v : cg.values) v /= 100.0;
+  return cg;
+}
+
 Loading LoadingOf(const LoadingOptions& o) {
   Loading loading;
   loading.mass = o.mass;
   if (!o.cg) return loading;
-  std::string text = *o.cg;
-  bool percent = false;
-  for (const char* suffix : {"%MAC", "%mac", "%"}) {
-    const std::string s(suffix);
-    if (text.size() > s.size() && text.compare(text.size() - s.size(), s.size(), s) == 0) {
-      text.erase(text.size() - s.size());
-      percent = true;
-      break;
-    }
-  }
+  const CgText split = SplitCgPercent(*o.cg);
+  const std::string& text = split.number;
+  const bool percent = split.percent;
   auto fail = [&] {
     throw InputError("--cg: '" + *o.cg +
                      "' must be a decimal number of metres (or ft) aft of the file's centre of "

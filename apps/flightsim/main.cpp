@@ -24,7 +24,7 @@ int Fail(const std::string& message, int status) {
   return status;
 }
 
-// Every option that names an output (--csv FILE or DIR, --plot FILE) refuses an empty name,
+// Every option that names an output (--csv FILE, --csv-dir DIR, --plot FILE) refuses an empty name,
 // which would otherwise read as the option not given.
 void RefuseEmptyOutputNames(CLI::App& app) {
   const CLI::Validator not_empty(
@@ -34,7 +34,9 @@ void RefuseEmptyOutputNames(CLI::App& app) {
       "");
   for (CLI::App* sub : app.get_subcommands({}))
     for (CLI::Option* option : sub->get_options())
-      if (option->check_lname("csv") || option->check_lname("plot")) option->check(not_empty);
+      if (option->check_lname("csv") || option->check_lname("csv-dir") ||
+          option->check_lname("plot"))
+        option->check(not_empty);
 }
 
 // std::cout goes to `buffer` for the life of the object.

@@ -17,6 +17,7 @@
 #include "output_file.hpp"
 #include "plot.hpp"
 #include "plot_free_response.hpp"
+#include "units.hpp"
 
 namespace flightsim::cli {
 
@@ -103,17 +104,19 @@ std::string ResponseCsv(const FreeResponse& r) {
 }
 
 std::string ResponseText(const FreeResponse& r) {
-  std::string s =
+  const std::string speed = InTableUnits(0, "m/s").unit;  // u, w, v
+  std::string s = fmt::format(
       "\nfree response (modal superposition, perturbations from trim)\n"
-      "       t s    u m/s    w m/s  q deg/s  theta deg    v m/s  p deg/s  r deg/s  phi deg  psi "
-      "deg\n";
+      "       t s {:>8} {:>8}  q deg/s  theta deg {:>8}  p deg/s  r deg/s  phi deg  psi deg\n",
+      "u " + speed, "w " + speed, "v " + speed);
+  auto v = [](double si) { return InTableUnits(si, "m/s").value; };
   const double d = 1.0 / kDegToRad;
   for (size_t i = 0; i < r.t.size(); ++i) {
     const Eigen::Vector4d& lo = r.longitudinal[i];
     const Eigen::Matrix<double, 5, 1>& la = r.lateral[i];
     s += fmt::format(
         "{:9.2f} {:8.4f} {:8.4f} {:8.4f} {:10.4f} {:8.4f} {:8.4f} {:8.4f} {:8.4f} {:8.4f}\n",
-        r.t[i], lo[0], lo[1], lo[2] * d, lo[3] * d, la[0], la[1] * d, la[2] * d, la[3] * d,
+        r.t[i], v(lo[0]), v(lo[1]), lo[2] * d, lo[3] * d, v(la[0]), la[1] * d, la[2] * d, la[3] * d,
         la[4] * d);
   }
   return s;
@@ -138,6 +141,7 @@ void AddModesCommand(CLI::App& app) {
       "Trim, linearize, eigen-analysis: named modes, figures, approximations, handling qualities");
   AddCommonOptions(cmd, o->common);
   AddTrimOptions(cmd, o->trim);
+  AddUnitsOption(cmd);
   cmd->add_option("--axes", o->axes, "Axes of the perturbation variables: stability or body")
       ->check(CLI::IsMember({"stability", "body"}));
   cmd->add_option("--class", o->aircraft_class,

@@ -13,12 +13,15 @@
 #include "commands.hpp"
 #include "flightsim/analysis.hpp"
 #include "flightsim/errors.hpp"
+#include "flightsim/handling_qualities.hpp"
 #include "flightsim/linearize.hpp"
+#include "loading_flags.hpp"
 #include "modes_report.hpp"
 #include "output_file.hpp"
 #include "plot.hpp"
 #include "plot_charts.hpp"
 #include "range.hpp"
+#include "units.hpp"
 
 namespace flightsim::cli {
 
@@ -27,21 +30,28 @@ namespace {
 // Per range flag, and points of the grid: the library's cap (about a minute of work).
 constexpr double kMaxValues = static_cast<double>(kMaxSweepPoints);
 
+// The columns a sweep's outputs add to the conditions': the swept loading, and the Levels.
+struct SweepColumns {
+  bool glide = false;   // the trims solve gamma: gamma, sink rate and glide ratio shown
+  bool mass = false;    // masses swept
+  bool cg = false;      // cgs swept, in m
+  bool cg_mac = false;  // or in fractions of c (shown in %MAC)
+  std::optional<FlyingQualities> levels;  // the aircraft's class and category: Levels shown
+};
+
 // The outputs of the sweep, grown point by point in grid order as Sweep hands them out: only
 // the ones asked for, so a point's analysis is dropped once formatted.
 class SweepOutputs {
  public:
-  // `glide`: the trims solve the flight-path angle, and the table shows it with the sink rate
-  // and the glide ratio.
-  SweepOutputs(const std::string& name, bool csv, bool json, bool text, bool plot, bool glide)
-      : csv_(csv), json_(json), text_(text), plot_(plot), glide_(glide) {
-    if (csv_) csv_text_ = "altitude,speed,mach,mode,re,im,omega_n,zeta,error\n";
+  SweepOutputs(const std::string& name, bool csv, bool json, bool text, bool plot,
+               const SweepColumns& columns)
+      : csv_(csv), json_(json), text_(text), plot_(plot), glide_(columns.glide), columns_(columns) {
+    if (csv_)
+      csv_text_ = std::string("altitude,speed,mach") + (columns_.mass ? ",mass" : "") +
+                  (columns_.cg ? ",cg" : "") + (columns_.cg_mac ? ",cg_mac" : "") +
+                  ",mode,re,im,omega_n,zeta,error\n";
     if (json_) json_writer_.BeginObject().Key("points").BeginArray();
-    if (text_)
-      text_text_ = name + "\n" + "  altitude m  speed m/s    Mach |" +
-                   (glide_ ? " gamma deg sink m/s     L/D |" : "") +
-                   "  short period wn   zeta |  phugoid wn   "
-                   "zeta | Dutch roll wn   zeta |  roll 1/s  spiral 1/s\n";
+    if (text_) text_text_ = name + "\n" + Header() + "\n";
   }
   void Add(const SweepPoint& p) {
     if (csv_) AddCsv(p);
@@ -132,12 +142,13 @@ class SweepOutputs {
   }
 
   void AddCsv(const SweepPoint& p) {
-    const std::string where =
-        p.condition
-            ? fmt::format("{:.9g},{:.9g},{:.9g}", p.altitude, p.condition->speed, p.condition->mach)
-            : fmt::format("{:.9g},{},{}", p.altitude,
-                          p.speed ? fmt::format("{:.9g}", *p.speed) : "",
-                          p.mach ? fmt::format("{:.9g}", *p.mach) : "");
+    std::string where = p.condition ? fmt::format("{:.9g},{:.9g},{:.9g}", p.altitude,
+                                                  p.condition->speed, p.condition->mach)
+                                    : fmt::format("{:.9g},{},{}", p.altitude,
+                                                  p.speed ? fmt::format("{:.9g}", *p.speed) : "",
+                                                  p.mach ? fmt::format("{:.9g}", *p.mach) : "");
+    for (const std::optional<double>& v : {p.mass, p.cg, p.cg_mac})
+      if (v) where += fmt::format(",{:.9g}", *v);
     if (!p.modes) {
       std::string quoted = p.error;
       for (size_t i = quoted.find('"'); i != std::string::npos; i = quoted.find('"', i + 2))
@@ -163,6 +174,9 @@ class SweepOutputs {
           .Field("mach", p.mach)
           .EndObject();
     }
+    if (p.mass) json.Field("mass", *p.mass);
+    if (p.cg) json.Field("cg", *p.cg);
+    if (p.cg_mac) json.Field("cg_mac", *p.cg_mac);
     if (!p.modes) {
       json.Field("error", p.error).EndObject();
       return;
@@ -171,7 +185,55 @@ class SweepOutputs {
     WriteTrimJson(json, *p.trim);
     json.Key("modes").BeginArray();
     for (const Mode* m : AllModes(p)) WriteModeJson(json, *m, true);
-    json.EndArray().EndObject();
+    json.EndArray().Field("static_margin", p.static_margin);
+    if (columns_.levels) {
+      json.Key("handling_qualities");
+      WriteHandlingQualitiesJson(json, *columns_.levels, p.levels);
+    }
+    json.EndObject();
+  }
+
+  // The table's header, in the table units (units.hpp).
+  std::string Header() const {
+    auto unit = [](const char* si) { return InTableUnits(0, si).unit; };
+    std::string s = fmt::format(" {:>11} {:>10} {:>7} |", "altitude " + unit("m"),
+                                "speed " + unit("m/s"), "Mach");
+    if (columns_.mass) s += fmt::format(" {:>9}", "mass " + unit("kg"));
+    if (columns_.cg) s += fmt::format(" {:>8}     K_n", "cg " + unit("m"));
+    if (columns_.cg_mac) s += "  cg %MAC     K_n";
+    if (columns_.mass || columns_.cg || columns_.cg_mac) s += " |";
+    if (glide_) s += fmt::format(" gamma deg {:>8}     L/D |", "sink " + unit("m/s"));
+    s += "  short period wn   zeta |  phugoid wn   zeta | Dutch roll wn   zeta |  roll 1/s  spiral "
+         "1/s";
+    if (columns_.levels) s += " | MIL-F-8785C Level (worst; criteria past Level 1)";
+    return s;
+  }
+
+  // The swept loading's columns: mass, cg (m or %MAC) and the static margin (none at a point
+  // without trim).
+  std::string LoadingColumns(const SweepPoint& p) const {
+    if (!columns_.mass && !columns_.cg && !columns_.cg_mac) return "";
+    std::string s;
+    if (p.mass) s += fmt::format(" {:9.1f}", InTableUnits(*p.mass, "kg").value);
+    if (p.cg) s += fmt::format(" {:8.4f}", InTableUnits(*p.cg, "m").value);
+    if (p.cg_mac) s += fmt::format(" {:8.2f}", *p.cg_mac * 100);
+    if (p.cg || p.cg_mac)
+      s += p.static_margin ? fmt::format(" {:7.4f}", *p.static_margin) : fmt::format("{:>8}", "");
+    return s + " |";
+  }
+
+  // The worst Level of the point's verdicts and, past Level 1, the criteria that gave it.
+  static std::string LevelsColumn(const std::vector<Verdict>& verdicts) {
+    int worst = 0;
+    for (const Verdict& v : verdicts)
+      if (v.level) worst = std::max(worst, *v.level);
+    if (worst == 0) return " | -";
+    std::string s = worst <= 3 ? fmt::format(" | {}", worst) : std::string(" | worse than 3");
+    if (worst == 1) return s;
+    const char* separator = ": ";
+    for (const Verdict& v : verdicts)
+      if (v.level == worst) s += separator + v.criterion, separator = ", ";
+    return s;
   }
 
   // One line per point: omega_n and zeta of the conventional modes, roll and spiral roots.
@@ -181,9 +243,10 @@ class SweepOutputs {
       auto given = [](double v, int decimals) {
         return std::abs(v) < 1e6 ? fmt::format("{:.{}f}", v, decimals) : FormatNumber(v);
       };
-      text_text_ +=
-          fmt::format("  {:>10} {:>10} {:>7} | {}\n", given(p.altitude, 1),
-                      p.speed ? given(*p.speed, 2) : "", p.mach ? given(*p.mach, 4) : "", p.error);
+      text_text_ += fmt::format("  {:>10} {:>10} {:>7} |{} {}\n",
+                                given(InTableUnits(p.altitude, "m").value, 1),
+                                p.speed ? given(InTableUnits(*p.speed, "m/s").value, 2) : "",
+                                p.mach ? given(*p.mach, 4) : "", LoadingColumns(p), p.error);
       return;
     }
     auto pair = [](const BlockModes& b, const char* n) {
@@ -198,18 +261,20 @@ class SweepOutputs {
     };
     const AircraftModes& m = *p.modes;
     text_text_ += fmt::format(
-        "  {:10.1f} {:10.2f} {:7.4f} |{} {} | {} | {} | {}  {}\n", p.altitude, p.condition->speed,
-        p.condition->mach, glide_ ? GlideColumns(*p.condition) : "",
+        "  {:10.1f} {:10.2f} {:7.4f} |{}{} {} | {} | {} | {}  {}{}\n",
+        InTableUnits(p.altitude, "m").value, InTableUnits(p.condition->speed, "m/s").value,
+        p.condition->mach, LoadingColumns(p), glide_ ? GlideColumns(*p.condition) : "",
         pair(m.longitudinal, "short_period"), pair(m.longitudinal, "phugoid"),
-        pair(m.lateral, "dutch_roll"), real(m.lateral, "roll"), real(m.lateral, "spiral"));
+        pair(m.lateral, "dutch_roll"), real(m.lateral, "roll"), real(m.lateral, "spiral"),
+        columns_.levels ? LevelsColumn(p.levels) : "");
   }
 
   // gamma, sink rate -V sin gamma and glide ratio -1/tan gamma (a descent only) of a glide.
   static std::string GlideColumns(const FlightCondition& c) {
     const std::string ratio =
         c.gamma < 0 ? fmt::format("{:7.2f}", -1 / std::tan(c.gamma)) : fmt::format("{:>7}", "-");
-    return fmt::format(" {:9.3f} {:8.3f} {} |", c.gamma / kDegToRad, -c.speed * std::sin(c.gamma),
-                       ratio);
+    return fmt::format(" {:9.3f} {:8.3f} {} |", c.gamma / kDegToRad,
+                       InTableUnits(-c.speed * std::sin(c.gamma), "m/s").value, ratio);
   }
 
   void AddLocus(const SweepPoint& p) {
@@ -240,6 +305,7 @@ class SweepOutputs {
   }
 
   bool csv_, json_, text_, plot_, glide_;
+  SweepColumns columns_;
   std::string csv_text_, text_text_;
   std::vector<std::string> mode_names_;       // of the locus's colours
   std::vector<double> altitudes_;             // of its markers
@@ -258,7 +324,7 @@ class SweepOutputs {
 void AddSweepCommand(CLI::App& app) {
   struct Options {
     std::string aircraft_path;
-    std::optional<std::string> altitude, speed, mach;
+    std::optional<std::string> altitude, speed, mach, mass, cg;
     std::optional<double> gamma_deg;
     TrimOptions trim;
     bool json = false;
@@ -279,7 +345,14 @@ void AddSweepCommand(CLI::App& app) {
                                "Mach numbers (instead of --speed): VALUE or START:STOP:STEP");
   speed->excludes(mach);
   cmd->add_option("--gamma", o->gamma_deg, "Flight path angle, deg (climb positive)");
-  AddTrimOptions(cmd, o->trim);
+  AddTrimOptions(cmd, o->trim, false);
+  AddUnitsOption(cmd);
+  cmd->add_option("--mass", o->mass,
+                  "Masses, kg: VALUE or START:STOP:STEP (inertia about the file's centre of mass "
+                  "kept, moved to each cg)");
+  cmd->add_option("--cg", o->cg,
+                  "Centres of mass aft of the file's, m: VALUE or START:STOP:STEP; or of the mean "
+                  "aerodynamic chord aft of its leading edge: 20:35:5%MAC");
   cmd->add_flag("--json", o->json, "One JSON document on stdout");
   cmd->add_option(
       "--csv", o->csv,
@@ -288,7 +361,7 @@ void AddSweepCommand(CLI::App& app) {
                   "Root locus of each mode across the sweep: FILE.svg, FILE.png or - (gnuplot)");
   cmd->add_option("--threads", o->threads, "Worker threads (default and at most: every core)")
       ->check(CLI::PositiveNumber);
-  cmd->callback([o] {
+  cmd->callback([o, cmd] {
     if ((o->csv == "-") + (o->plot == "-") + o->json > 1)
       throw InputError("--csv -, --plot - and --json all write on stdout: choose one");
     CommonOptions common;
@@ -301,17 +374,37 @@ void AddSweepCommand(CLI::App& app) {
     if (o->altitude) request.altitudes = ParseRange("--altitude", *o->altitude, kMaxValues);
     if (o->speed) request.speeds = ParseRange("--speed", *o->speed, kMaxValues);
     if (o->mach) request.machs = ParseRange("--mach", *o->mach, kMaxValues);
+    if (o->mass) request.masses = ParseRange("--mass", *o->mass, kMaxValues);
+    if (o->cg) {
+      CgValues cg = ParseCgRange(*o->cg, kMaxValues);
+      (cg.mac ? request.cg_macs : request.cgs) = std::move(cg.values);
+    }
     const double grid = std::max<double>(1, request.altitudes.size()) *
-                        std::max<double>(1, request.speeds.size() + request.machs.size());
+                        std::max<double>(1, request.speeds.size() + request.machs.size()) *
+                        std::max<double>(1, request.masses.size()) *
+                        std::max<double>(1, request.cgs.size() + request.cg_macs.size());
     if (grid > kMaxValues)
-      throw InputError("--altitude x --speed/--mach: " + FormatNumber(grid) +
+      throw InputError(std::string("--altitude x --speed/--mach") + (o->mass ? " x --mass" : "") +
+                       (o->cg ? " x --cg" : "") + ": " + FormatNumber(grid) +
                        " points, more than " + FormatNumber(kMaxValues) + "; use larger steps");
     request.threads = static_cast<unsigned>(o->threads);
     // The CSV file is the output; the table is printed only without it (JSON always on --json).
-    const bool glide = IsGlide(base.aircraft, request.trim);
+    SweepColumns columns;
+    columns.glide = IsGlide(base.aircraft, request.trim);
+    columns.mass = !request.masses.empty();
+    columns.cg = !request.cgs.empty();
+    columns.cg_mac = !request.cg_macs.empty();
+    columns.levels = base.aircraft.flying_qualities;
     SweepOutputs out(base.aircraft.name, o->csv.has_value(), o->json,
-                     !o->json && !o->csv && o->plot != "-", !o->plot.empty(), glide);
-    Sweep(base.aircraft, request, [&out](const SweepPoint& p) { out.Add(p); });
+                     !o->json && !o->csv && o->plot != "-", !o->plot.empty(), columns);
+    // A point's error in the command line's words (the flags for the API fields it names).
+    const CLI::App& command_line = *cmd->get_parent();
+    Sweep(base.aircraft, request, [&](const SweepPoint& p) {
+      if (p.error.empty()) return out.Add(p);
+      SweepPoint worded = p;
+      worded.error = InCliWords(p.error, command_line);
+      out.Add(worded);
+    });
     if (o->csv) WriteFileAtomically(*o->csv, out.Csv());
     if (!o->plot.empty()) out.PlotRootLocus(o->plot, base.aircraft.name);
     if (o->json)

@@ -18,6 +18,7 @@ void AddTrimCommand(CLI::App& app) {
       app.add_subcommand("trim", "Trim: level, climb (--gamma), turn, sideslip, pull-up");
   AddCommonOptions(cmd, opts->common);
   AddTrimOptions(cmd, opts->trim);
+  AddUnitsOption(cmd);
   cmd->callback([opts] {
     const Case c = LoadCase(opts->common, opts->trim);
     const TrimResult t = Trim(c.aircraft, MakeTrimRequest(c, opts->trim));

@@ -1,7 +1,11 @@
 #include "units.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <utility>
 
 #include "flightsim/errors.hpp"
@@ -41,7 +45,74 @@ const std::array<std::pair<std::string_view, const Quantity*>, 14> kFlags = {{
     {"--actuator-lag", &kTime},
 }};
 
+UnitSystem table_units = UnitSystem::kSi;
+
+// An SI base of the tables' units and its imperial counterpart (value in SI per unit).
+struct Imperial {
+  std::string_view si, unit;
+  double factor;
+};
+constexpr double kPoundForce = kPound * 9.80665;  // N per lbf
+constexpr std::array<Imperial, 3> kImperial = {{
+    {"m", "ft", kFoot},
+    {"kg", "slug", kPoundForce / kFoot},
+    {"N", "lbf", kPoundForce},
+}};
+
+// One factor of a unit, "m^2": its imperial name and SI value per imperial unit, powered.
+std::pair<std::string, double> ImperialFactor(const std::string& factor) {
+  const std::size_t caret = factor.find('^');
+  const std::string base = factor.substr(0, caret);
+  const int power = caret == std::string::npos ? 1 : std::stoi(factor.substr(caret + 1));
+  for (const Imperial& u : kImperial)
+    if (u.si == base) {
+      double f = 1;
+      for (int i = 0; i < power; ++i) f *= u.factor;
+      return {std::string(u.unit) + factor.substr(base.size()), f};
+    }
+  return {factor, 1.0};  // s, rad, deg, 1: the same in both systems
+}
+
+// The factors of "kg m^2" converted: their imperial names and the SI value per imperial unit.
+std::pair<std::string, double> ImperialProduct(const std::string& product) {
+  std::string unit;
+  double factor = 1;
+  for (std::size_t begin = 0; begin < product.size();) {
+    std::size_t end = product.find(' ', begin);
+    if (end == std::string::npos) end = product.size();
+    const auto [name, f] = ImperialFactor(product.substr(begin, end - begin));
+    unit += (unit.empty() ? "" : " ") + name;
+    factor *= f;
+    begin = end + 1;
+  }
+  return {unit, factor};
+}
+
 }  // namespace
+
+void SetTableUnits(UnitSystem system) { table_units = system; }
+
+Shown InTableUnits(double si, const std::string& si_unit) {
+  if (table_units == UnitSystem::kSi) return {si, si_unit};
+  if (si_unit == "m/s") return {si / kKnot, "kt"};
+  const std::size_t slash = si_unit.find('/');
+  const auto [top, top_factor] = ImperialProduct(si_unit.substr(0, slash));
+  std::string unit = top;
+  double factor = top_factor;
+  if (slash != std::string::npos) {
+    const auto [bottom, bottom_factor] = ImperialProduct(si_unit.substr(slash + 1));
+    unit += "/" + bottom;
+    factor /= bottom_factor;
+  }
+  const int extra = static_cast<int>(std::lround(std::log10(factor)));
+  return {si / factor, unit, std::max(0, extra)};
+}
+
+std::string TableValue(double si, const std::string& si_unit, int decimals, int width) {
+  const Shown shown = InTableUnits(si, si_unit);
+  return fmt::format("{:{}.{}f} {}", shown.value, width, decimals + shown.extra_decimals,
+                     shown.unit);
+}
 
 const Quantity* QuantityOfFlag(std::string_view flag) {
   for (const auto& [name, quantity] : kFlags)

@@ -34,4 +34,28 @@ std::optional<double> ValueInFlagUnit(std::string_view flag, const std::string& 
 // The units of `q` as the docs and messages list them: "m (no suffix), km, ft".
 std::string UnitList(const Quantity& q);
 
+// The units the tables print in (`--units si|imperial`); JSON and CSV are always SI.
+enum class UnitSystem { kSi, kImperial };
+// Set once, from the command line, before a command prints; kSi until then.
+void SetTableUnits(UnitSystem system);
+
+// A value as a table prints it: in its unit, with `extra_decimals` more than the SI column's
+// format has (a unit much larger than the SI one, slug/ft^3 against kg/m^3, needs them).
+struct Shown {
+  double value;
+  std::string unit;
+  int extra_decimals = 0;
+};
+
+// `si`, in the SI unit `si_unit` the library gives ("m", "m/s", "N", "kg m^2/s", "kg/m^3": a
+// product of kg, m, N, s, rad and deg with ^powers, at most one '/'), in the table units: as it
+// is for SI; in imperial m is ft (0.3048 m), kg slug (0.45359237 kg x 9.80665 m/s^2 / 0.3048
+// m/s^2), N lbf (0.45359237 kg x 9.80665 m/s^2) and a speed, m/s, kt (1852 m / 3600 s): all
+// exact definitions. Angles stay in deg and times in s.
+Shown InTableUnits(double si, const std::string& si_unit);
+
+// "1524.0 m": InTableUnits' value with `decimals` (plus its extra ones), right-aligned in
+// `width`, a space and its unit.
+std::string TableValue(double si, const std::string& si_unit, int decimals, int width = 0);
+
 }  // namespace flightsim::cli

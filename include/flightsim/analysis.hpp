@@ -23,6 +23,7 @@
 #include "flightsim/condition.hpp"
 #include "flightsim/derivatives.hpp"
 #include "flightsim/errors.hpp"
+#include "flightsim/handling_qualities.hpp"
 #include "flightsim/linear_model.hpp"
 #include "flightsim/loop.hpp"
 #include "flightsim/mode_approximations.hpp"
@@ -151,25 +152,38 @@ struct SweepRequest {
   std::vector<double> altitudes;  // m; empty: base.altitude only
   std::vector<double> speeds;     // m/s true airspeed, or
   std::vector<double> machs;      // Mach (at most one of the two); empty both: base's
-  TrimRequest trim;               // the kind of steady flight at every point; condition unused
-  unsigned threads = 0;           // worker threads; 0: every core; capped to the cores
+  // The loading of every point (AircraftAtLoading, loading.hpp), swept inside the conditions:
+  std::vector<double> masses;   // kg (Loading::mass); empty: the aircraft's
+  std::vector<double> cgs;      // m aft of the reference point (Loading::cg), or
+  std::vector<double> cg_macs;  // fractions of c (Loading::cg_mac); at most one of the two
+  TrimRequest trim;             // the kind of steady flight at every point; condition unused
+  unsigned threads = 0;         // worker threads; 0: every core; capped to the cores
 };
 
 // One grid point. A point whose condition is illegal or without a trim carries the message in
 // `error` (and no trim or modes); `condition` is set once the condition resolved.
 struct SweepPoint {
   double altitude = 0;
-  std::optional<double> speed, mach;  // as asked
+  std::optional<double> speed, mach;       // as asked
+  std::optional<double> mass, cg, cg_mac;  // the loading, as asked (none: the aircraft's)
   std::optional<FlightCondition> condition;
   std::optional<TrimResult> trim;
   std::optional<AircraftModes> modes;
+  // Static margin K_n = -Cm_alpha / CL_alpha at the point's loading (fraction of c; notes eq.
+  // 4.11), CL_alpha = -Cza - CD0 (stability axes).
+  std::optional<double> static_margin;
+  // The MIL-F-8785C verdicts (HandlingQualities) where the aircraft has flying_qualities.
+  std::vector<Verdict> levels;
   std::string error;
 };
 
-// Solves every point of altitudes x (speeds or machs), in that nested order, on
+// Solves every point of altitudes x (speeds or machs) x masses x (cgs or cg_macs), in that
+// nested order, each with AnalyzeModes (stability axes) at its loading, on
 // min(threads, cores) threads, and hands each point to `sink` in grid order, whatever the
 // threads did. Memory stays bounded: points are solved in batches and only a batch is held.
-// Throws InputError before any work for a grid past kMaxSweepPoints, both speeds and machs, or
+// A loading AircraftAtLoading refuses is that point's error. Throws InputError before any work
+// for a grid past kMaxSweepPoints, both speeds and machs, both cgs and cg_macs, a glide with
+// a given flight-path angle (trim.given.gamma: no point could trim), or
 // an aircraft that is not trimmed (a stability-derivative set); CoupledFlightError (the
 // first in grid order) at a coupled trim, which refuses the whole sweep. An exception thrown by
 // `sink` or a worker ends the sweep after every thread has been joined.
