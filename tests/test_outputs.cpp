@@ -436,7 +436,8 @@ TEST(OutputsSignals, ASignalDuringTheWritesRemovesTheTemporaries) {
     const fs::path dir = ScratchDir("signal");
     ASSERT_EQ(::mkfifo((dir / "B_lat.csv").c_str(), 0644), 0);
     const std::string out = Capture("out"), err = Capture("err");
-    const pid_t pid = Start({{"linearize", Data("navion.yaml"), "--csv-dir", dir.string()}}, out, err);
+    const pid_t pid =
+        Start({{"linearize", Data("navion.yaml"), "--csv-dir", dir.string()}}, out, err);
     // Wait (up to 60 s on a loaded machine) for the five temporaries.
     for (int i = 0; i < 6000 && Entries(dir).size() < 6; ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));

@@ -172,8 +172,9 @@ void AddLinearizeCommand(CLI::App& app) {
                   "Body x of the nz_sensor output, m ahead of the centre of mass (--json)");
   cmd->callback([opts] {
     if (opts->csv)
-      throw InputError("--csv: linearize writes six files (A_full.csv ... B_lat.csv): give the "
-                       "directory with --csv-dir DIR");
+      throw InputError(
+          "--csv: linearize writes six files (A_full.csv ... B_lat.csv): give the "
+          "directory with --csv-dir DIR");
     if (opts->sensor_x && !opts->common.json)
       throw InputError("--sensor-x: the output signals (C, D) are written with --json only");
     const Case c = LoadCase(opts->common, opts->trim);
@@ -223,10 +224,11 @@ void AddLinearizeCommand(CLI::App& app) {
     for (const NamedSystem& s : systems)
       if (!coupled || s.key == "full") out += "\n" + MatrixText(s.A) + "\n" + MatrixText(s.B);
     if (coupled)
-      out += "\nlongitudinal and lateral blocks not printed: this trim couples them (cross terms " +
-             FormatNumber(coupling) +
-             " of the blocks'), and they are the aircraft's dynamics only in symmetric "
-             "wings-level flight (straight, climb or pull-up); --json and --csv-dir still give them\n";
+      out +=
+          "\nlongitudinal and lateral blocks not printed: this trim couples them (cross terms " +
+          FormatNumber(coupling) +
+          " of the blocks'), and they are the aircraft's dynamics only in symmetric "
+          "wings-level flight (straight, climb or pull-up); --json and --csv-dir still give them\n";
     std::cout << out;
   });
 }
