@@ -230,70 +230,7 @@ StateSpace OpenLoop(const LoopPlant& plant, const Compensator& k) {
   return L;
 }
 
-std::vector<double> MarginGrid(const TransferFunction& tf) {
-  double lo = 1e-4, hi = 1e3, scale = 1.0;
-  for (const Complex& p : tf.poles) scale = std::max(scale, std::abs(p));
-  for (const std::vector<Complex>* roots : {&tf.poles, &tf.zeros}) {
-    for (const Complex& p : *roots) {
-      const double a = std::abs(p);
-      if (a <= 1e-10 * scale) continue;  // at the origin (an integrator) to rounding
-      lo = std::min(lo, 0.01 * a);
-      hi = std::max(hi, 100.0 * a);
-    }
-  }
-  const int points = static_cast<int>(std::ceil(40.0 * std::log10(hi / lo))) + 1;
-  return LogSpace(lo, hi, points);
-}
-
-StabilityMargins ComputeMargins(const HessenbergRealization& h, const TransferFunction& tf) {
-  StabilityMargins m;
-  if (tf.gain == 0.0) return m;
-  const BodeData bode = Bode(h, tf, MarginGrid(tf));
-  auto at = [&](double w) { return EvaluateTransferFunction(h, Complex(0.0, w)); };
-  for (double w : ComputeBodeFigures(h, tf, bode).gain_crossovers) {
-    // 180 + arg L, wrapped into (-180, 180].
-    const double pm = -std::remainder(kPi - std::arg(at(w)), 2.0 * kPi);
-    m.gain_crossovers.push_back({w, pm / kDegToRad});
-  }
-  // The DC end: where L(0) is finite, real and negative, arg L = -180 deg at w = 0 (an
-  // open-loop-unstable plant stabilised by feedback, e.g. K / (s - 1)) -- a phase crossover no
-  // grid interval brackets. A |L(0)| 200 dB below the peak of |L| is a zero at the origin
-  // computed off it by rounding (a washout), not a crossover.
-  const double peak_db = *std::max_element(bode.magnitude_db.begin(), bode.magnitude_db.end());
-  if (tf.dc_gain && *tf.dc_gain < 0.0 && 20.0 * std::log10(-*tf.dc_gain) > peak_db - 200.0)
-    m.phase_crossovers.push_back({0.0, -20.0 * std::log10(-*tf.dc_gain)});
-  // Phase crossovers: the unwrapped phase passes an odd multiple of 180 deg between samples.
-  const std::vector<double>& w = bode.frequency;
-  const std::vector<double>& ph = bode.phase_deg;
-  for (size_t i = 0; i + 1 < w.size(); ++i) {
-    const double lo = std::min(ph[i], ph[i + 1]), hi = std::max(ph[i], ph[i + 1]);
-    for (double k = std::ceil((lo - 180.0) / 360.0); 360.0 * k + 180.0 <= hi; k += 1.0) {
-      const double target = 360.0 * k + 180.0;
-      if (target == ph[i + 1] && i + 2 < w.size()) continue;  // counted in the next interval
-      // Bisection in log w on arg L - target, wrapped: continuous and of one sign on each
-      // side of the crossing inside one grid interval.
-      auto f = [&](double log_w) {
-        return std::remainder(std::arg(at(std::pow(10.0, log_w))) - target * kDegToRad, 2.0 * kPi);
-      };
-      double a = std::log10(w[i]), b = std::log10(w[i + 1]);
-      const bool rising = f(a) < 0;
-      while (b - a > 4e-11) {
-        const double mid = 0.5 * (a + b);
-        ((f(mid) < 0) == rising ? a : b) = mid;
-      }
-      const double wc = std::pow(10.0, 0.5 * (a + b));
-      m.phase_crossovers.push_back({wc, -20.0 * std::log10(std::abs(at(wc)))});
-    }
-  }
-  for (const PhaseCrossover& p : m.phase_crossovers)
-    if (!m.gain_margin || std::abs(p.gain_margin_db) < std::abs(m.gain_margin->gain_margin_db))
-      m.gain_margin = p;
-  for (const GainCrossover& g : m.gain_crossovers)
-    if (!m.phase_margin ||
-        std::abs(g.phase_margin_deg) < std::abs(m.phase_margin->phase_margin_deg))
-      m.phase_margin = g;
-  return m;
-}
+// MarginGrid and ComputeMargins: src/loop_margins.cpp.
 
 NyquistCount NyquistCriterion(const HessenbergRealization& h, const TransferFunction& tf) {
   double scale = 1.0;
