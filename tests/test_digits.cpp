@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -13,6 +14,17 @@
 
 namespace flightsim {
 namespace {
+
+// One value at one precision, reporting only a difference (the million-value test's speed).
+void ExpectSameAsPrintf(double v, int digits) {
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "%.*g", digits, v);
+  char written[64];
+  char* end = WriteDigits(written, v, digits);
+  if (std::string(written, end) != expected || end - written > MaxDigitsChars(digits))
+    ADD_FAILURE() << "%." << digits << "g of " << std::hexfloat << v << ": " << expected
+                  << ", written " << std::string(written, end);
+}
 
 void ExpectLikePrintf(double v) {
   for (int digits : {1, 6, 10, 12, 17}) {
@@ -43,6 +55,33 @@ TEST(Digits, RandomDoublesOfEveryExponent) {
     std::memcpy(&v, &bits, sizeof v);  // any bit pattern: every exponent, subnormals, nan
     ExpectLikePrintf(v);
     ExpectLikePrintf(std::ldexp(static_cast<double>(random() >> 11), -60));  // order 1e-3..1e3
+  }
+}
+
+TEST(Digits, MillionsOfValuesOfTheRangesOutputsHave) {
+  // The fast path (digits <= 14, decimal exponents within about +-22) against snprintf on 3.6
+  // million doubles: random significands over 1e-14..1e16 of both signs, and near halves:
+  // a decimal of digits + 1 digits ending in 5 (a tie in decimal, not in binary), parsed and
+  // stepped by 0..2 ulps either way, where the rounding direction is decided by the last bits.
+  std::mt19937_64 random(1414);
+  std::uniform_real_distribution<double> exponent(-14.0, 16.0);
+  char text[64];
+  for (int digits : {6, 10, 12}) {
+    for (int i = 0; i < 1000000; ++i) {
+      const double v = std::pow(10.0, exponent(random)) * (random() % 2 ? 1.0 : -1.0);
+      ExpectSameAsPrintf(v, digits);
+    }
+    for (int i = 0; i < 40000; ++i) {
+      const long long digits_value =
+          static_cast<long long>(random() % 9000000000000ULL) + 1000000000000LL;
+      std::snprintf(text, sizeof text, "%lld5e%d",
+                    digits_value / static_cast<long long>(std::pow(10.0, 13 - digits)),
+                    static_cast<int>(random() % 40) - 20 - digits);
+      double v = std::strtod(text, nullptr);
+      for (int step = 0; step < 2; ++step) v = std::nextafter(v, 0.0);
+      for (int step = 0; step < 5; ++step, v = std::nextafter(v, 1e300))
+        ExpectSameAsPrintf(v, digits);
+    }
   }
 }
 
