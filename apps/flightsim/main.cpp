@@ -3,7 +3,9 @@
 // (output_file.hpp): standard output is buffered, and the files and the buffer are installed
 // only when the command has succeeded.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -54,6 +56,26 @@ class CaptureStandardOutput {
   std::streambuf* saved_;
 };
 
+// Every command by the name it registers, in the order of the help.
+struct Command {
+  const char* name;
+  void (*add)(CLI::App&);
+};
+constexpr Command kCommands[] = {{"trim", flightsim::cli::AddTrimCommand},
+                                 {"linearize", flightsim::cli::AddLinearizeCommand},
+                                 {"derivs", flightsim::cli::AddDerivsCommand},
+                                 {"modes", flightsim::cli::AddModesCommand},
+                                 {"sweep", flightsim::cli::AddSweepCommand},
+                                 {"step", flightsim::cli::AddStepCommand},
+                                 {"impulse", flightsim::cli::AddImpulseCommand},
+                                 {"doublet", flightsim::cli::AddDoubletCommand},
+                                 {"sim", flightsim::cli::AddSimCommand},
+                                 {"cg-sweep", flightsim::cli::AddCgSweepCommand},
+                                 {"tf", flightsim::cli::AddTfCommand},
+                                 {"freq", flightsim::cli::AddFreqCommand},
+                                 {"loop", flightsim::cli::AddLoopCommand},
+                                 {"check", flightsim::cli::AddCheckCommand}};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -63,20 +85,14 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Help for every command");
   app.set_version_flag("--version", std::string("flightsim ") + FLIGHTSIM_VERSION);
-  flightsim::cli::AddTrimCommand(app);
-  flightsim::cli::AddLinearizeCommand(app);
-  flightsim::cli::AddDerivsCommand(app);
-  flightsim::cli::AddModesCommand(app);
-  flightsim::cli::AddSweepCommand(app);
-  flightsim::cli::AddStepCommand(app);
-  flightsim::cli::AddImpulseCommand(app);
-  flightsim::cli::AddDoubletCommand(app);
-  flightsim::cli::AddSimCommand(app);
-  flightsim::cli::AddCgSweepCommand(app);
-  flightsim::cli::AddTfCommand(app);
-  flightsim::cli::AddFreqCommand(app);
-  flightsim::cli::AddLoopCommand(app);
-  flightsim::cli::AddCheckCommand(app);
+  // The invoked command alone when argv[1] names one (building every command's options was a
+  // large part of a short process: docs/performance.md); all of them for --help, --version and
+  // an unknown command, whose message lists them.
+  const auto named =
+      std::find_if(std::begin(kCommands), std::end(kCommands),
+                   [&](const Command& c) { return argc > 1 && std::string(argv[1]) == c.name; });
+  for (const Command& c : kCommands)
+    if (named == std::end(kCommands) || &c == named) c.add(app);
   RefuseEmptyOutputNames(app);
   flightsim::cli::RequireDecimalNumbers(app);
   if (argc > 1 && argv[1][0] != '-') {
