@@ -37,6 +37,11 @@ include(${PROJECT_SOURCE_DIR}/cmake/StaticDependencies.cmake)
 
 include(GNUInstallDirs)
 
+# The warnings of every target of the project. Aggregates here are brace-initialized by their
+# leading members and rely on default member initializers for the rest (Plot{title, panels},
+# TrimRequest{...}): GCC 12's -Wmissing-field-initializers flags exactly that idiom, so it is off.
+set(FLIGHTSIM_WARNINGS -Wall -Wextra -Wno-missing-field-initializers)
+
 # The library: physics headers in include/flightsim, each heavy dependency in one src/ file.
 file(GLOB FLIGHTSIM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 add_library(flightsim ${FLIGHTSIM_SOURCES})
@@ -48,7 +53,7 @@ target_link_libraries(flightsim
   PUBLIC Eigen3::Eigen
   PRIVATE Ceres::ceres yaml-cpp EXPAT::EXPAT SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense Threads::Threads)
-target_compile_options(flightsim PRIVATE -Wall -Wextra)
+target_compile_options(flightsim PRIVATE ${FLIGHTSIM_WARNINGS})
 if(FLIGHTSIM_SANITIZE)
   # A sanitized static library needs the sanitizer runtimes wherever it is linked, also in an
   # installed consumer (tests/consumer).

@@ -22,7 +22,7 @@ add_executable(fuzz_aircraft_file fuzz_aircraft_file.cpp ${FUZZ_LOADER_SOURCES}
   ${FUZZ_LOADER_NEEDS})
 target_include_directories(fuzz_aircraft_file PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(fuzz_aircraft_file PRIVATE Eigen3::Eigen yaml-cpp EXPAT::EXPAT)
-target_compile_options(fuzz_aircraft_file PRIVATE -Wall -Wextra -g
+target_compile_options(fuzz_aircraft_file PRIVATE ${FLIGHTSIM_WARNINGS} -g
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 target_link_options(fuzz_aircraft_file PRIVATE -fsanitize=fuzzer,address,undefined)
 
@@ -31,7 +31,7 @@ target_link_options(fuzz_aircraft_file PRIVATE -fsanitize=fuzzer,address,undefin
 add_executable(fuzz_inputs fuzz_inputs.cpp ${PROJECT_SOURCE_DIR}/src/inputs.cpp)
 target_include_directories(fuzz_inputs PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(fuzz_inputs PRIVATE Eigen3::Eigen)
-target_compile_options(fuzz_inputs PRIVATE -Wall -Wextra -g
+target_compile_options(fuzz_inputs PRIVATE ${FLIGHTSIM_WARNINGS} -g
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 target_link_options(fuzz_inputs PRIVATE -fsanitize=fuzzer,address,undefined)
 
@@ -42,6 +42,6 @@ add_executable(fuzz_daveml fuzz_daveml.cpp ${PROJECT_SOURCE_DIR}/src/daveml.cpp
   ${PROJECT_SOURCE_DIR}/src/daveml_units.cpp ${PROJECT_SOURCE_DIR}/src/daveml_check.cpp)
 target_include_directories(fuzz_daveml PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(fuzz_daveml PRIVATE EXPAT::EXPAT)
-target_compile_options(fuzz_daveml PRIVATE -Wall -Wextra -g
+target_compile_options(fuzz_daveml PRIVATE ${FLIGHTSIM_WARNINGS} -g
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 target_link_options(fuzz_daveml PRIVATE -fsanitize=fuzzer,address,undefined)

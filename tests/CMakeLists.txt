@@ -5,7 +5,7 @@ include(GoogleTest)
 file(GLOB FLIGHTSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(flightsim_tests ${FLIGHTSIM_TEST_SOURCES})
 target_link_libraries(flightsim_tests PRIVATE flightsim flightsim_cli_io Ceres::ceres GTest::gtest GTest::gtest_main)
-target_compile_options(flightsim_tests PRIVATE -Wall -Wextra)
+target_compile_options(flightsim_tests PRIVATE ${FLIGHTSIM_WARNINGS})
 target_compile_definitions(flightsim_tests PRIVATE
   FLIGHTSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   FLIGHTSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

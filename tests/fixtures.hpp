@@ -2,6 +2,7 @@
 // the equations exercises all of them (values of a generic business jet, not a published one).
 #pragma once
 
+#include <map>
 #include <string>
 
 #include "flightsim/aircraft.hpp"
@@ -44,6 +45,15 @@ inline Aircraft InertBody() {
 
 inline std::string DataFile(const std::string& name) {
   return std::string(FLIGHTSIM_DATA_DIR) + "/" + name;
+}
+
+// A bundled aircraft file of data/, loaded once per test program and kept (the tests of one
+// program run on one thread; a std::map's elements never move).
+inline const Aircraft& BundledAircraft(const std::string& name) {
+  static std::map<std::string, Aircraft> loaded;
+  auto it = loaded.find(name);
+  if (it == loaded.end()) it = loaded.emplace(name, LoadAircraft(DataFile(name)).aircraft).first;
+  return it->second;
 }
 
 }  // namespace flightsim::testing

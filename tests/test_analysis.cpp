@@ -15,14 +15,8 @@
 namespace flightsim::testing {
 namespace {
 
-const Aircraft& Cruise747() {
-  static const Aircraft ac = LoadAircraft(DataFile("b747-cruise.yaml")).aircraft;
-  return ac;
-}
-const Aircraft& Derivatives747() {
-  static const Aircraft ac = LoadAircraft(DataFile("b747-derivatives.yaml")).aircraft;
-  return ac;
-}
+const Aircraft& Cruise747() { return testing::BundledAircraft("b747-cruise.yaml"); }
+const Aircraft& Derivatives747() { return testing::BundledAircraft("b747-derivatives.yaml"); }
 
 // The field a ReferenceConditionError names, or "" when f does not throw one.
 template <typename F>

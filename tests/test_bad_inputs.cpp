@@ -64,7 +64,7 @@ std::vector<BadInput> Cases() {
        "25000.0"},
       {"trim " + Bad("speed.yaml"), 1, "speed.yaml:25: condition.speed: must be > 0 m/s, got 0"},
       {"trim " + Bad("mach.yaml"), 1,
-       "condition: Mach 0.98 is past 0.95: the linear Mach model is meant for subsonic flight"},
+       "condition: Mach 0.98 is past 0.95: flightsim's aerodynamic models are for subsonic flight"},
       // The file system.
       {"trim " + Data(""), 1, "cannot read aircraft file '" + Data("") + "': is a directory"},
       {"trim /nonexistent/dir/plane.yaml", 1,
@@ -80,7 +80,7 @@ std::vector<BadInput> Cases() {
       {"trim" + navion + " --mach 1e-300", 1,
        "e-298 m/s is below 1 m/s, where the model's validity starts"},
       {"trim" + navion + " --speed 1e308", 1,
-       "e+305 is past 0.95: the linear Mach model is meant for subsonic flight"},
+       "e+305 is past 0.95: flightsim's aerodynamic models are for subsonic flight"},
       {"trim" + navion + " --mach 0.96", 1, "condition: Mach 0.96 is past 0.95"},
       {"trim" + navion + " --mach nan", 1, "condition: mach must be > 0, got nan"},
       {"trim" + navion + " --altitude inf", 1,

@@ -25,10 +25,7 @@ namespace {
 using testing::DataFile;
 using testing::ScaledResidual;
 
-const Aircraft& F16() {
-  static const Aircraft ac = LoadAircraft(DataFile("f16.yaml")).aircraft;
-  return ac;
-}
+const Aircraft& F16() { return testing::BundledAircraft("f16.yaml"); }
 
 TEST(F16, MassPropertiesComeFromTheInertiaModel) {
   // F16_inertia.dml: 637.1595 slug, Ixx 9496, Iyy 55814, Izz 63100, Ixz 982 slug ft^2; at 25 %
@@ -216,46 +213,41 @@ void ExpectLoadError(const std::string& text, const std::string& message) {
   }
 }
 
+// Each row edits data/f16.yaml (`from` -> `to`) and expects the one-line error at the line of
+// `line_of`, after "FILE:LINE: ".
+struct BadReference {
+  const char* what;
+  std::string from, to, line_of, message;
+};
+
 TEST(F16, BadDavemlReferencesAreOneLineErrors) {
   const std::string ok = F16Text();
   const std::string file = DataFile("bad-f16.yaml");
-  {  // a referenced file missing
-    const std::string t = Replace(ok, "daveml: F16_prop.dml", "daveml: F16_nosuch.dml");
-    ExpectLoadError(t, file + ":" + std::to_string(LineOf(t, "F16_nosuch")) +
-                           ": propulsion.daveml: " + DataFile("F16_nosuch.dml") +
-                           ": cannot read the DAVE-ML file: No such file or directory");
-  }
-  {  // an input of the model left unmapped
-    const std::string t = Replace(ok, "    angleOfSideslip: beta\n", "");
-    ExpectLoadError(t, file + ":" + std::to_string(LineOf(t, "    trueAirspeed")) +
-                           ": aerodynamics.inputs: input 'angleOfSideslip' of F16_aero.dml "
-                           "(line 304) is not mapped");
-  }
-  {  // an output the aircraft needs that the model does not give
-    const std::string t = Replace(ok, "    aeroBodyMomentCoefficient_Pitch: Cm\n", "");
-    ExpectLoadError(t, file + ":" + std::to_string(LineOf(t, "    aeroBodyForceCoefficient_X")) +
-                           ": aerodynamics.outputs: the aircraft needs Cm, which no output of "
-                           "F16_aero.dml is mapped to (needs CX, CY, CZ, Cl, Cm, Cn)");
-  }
-  {  // build-up terms beside a DAVE-ML model
-    const std::string t = Replace(ok, "  alpha_max: 0.7853982", "  lift: { CL0: 0.1 }");
-    ExpectLoadError(t, file + ":" + std::to_string(LineOf(t, "  lift:")) +
-                           ": aerodynamics.lift: not allowed with aerodynamics.daveml (the model "
-                           "gives it)");
-  }
-  {  // a name the model does not have
-    const std::string t = Replace(ok, "rudderDeflection: rudder", "rudderAngle: rudder");
-    ExpectLoadError(t, file + ":" + std::to_string(LineOf(t, "rudderAngle")) +
-                           ": aerodynamics.inputs.rudderAngle: F16_aero.dml has no variable "
-                           "named 'rudderAngle'");
-  }
-  {  // a flight quantity flightsim does not have
-    const std::string t = Replace(ok, "rudderDeflection: rudder", "rudderDeflection: pedal");
-    ExpectLoadError(t, file + ":" + std::to_string(LineOf(t, "pedal")) +
-                           ": aerodynamics.inputs.rudderDeflection: expected a number in "
-                           "F16_aero.dml's units or one of airspeed, alpha, beta, mach, "
-                           "altitude, p, q, r, elevator, aileron, rudder, throttle (optionally "
-                           "with a leading '-'), got 'pedal'");
+  const BadReference rows[] = {
+      {"a referenced file missing", "daveml: F16_prop.dml", "daveml: F16_nosuch.dml", "F16_nosuch",
+       "propulsion.daveml: " + DataFile("F16_nosuch.dml") +
+           ": cannot read the DAVE-ML file: No such file or directory"},
+      {"an input of the model left unmapped", "    angleOfSideslip: beta\n", "", "    trueAirspeed",
+       "aerodynamics.inputs: input 'angleOfSideslip' of F16_aero.dml (line 304) is not mapped"},
+      {"an output the aircraft needs that the model does not give",
+       "    aeroBodyMomentCoefficient_Pitch: Cm\n", "", "    aeroBodyForceCoefficient_X",
+       "aerodynamics.outputs: the aircraft needs Cm, which no output of F16_aero.dml is mapped "
+       "to (needs CX, CY, CZ, Cl, Cm, Cn)"},
+      {"build-up terms beside a DAVE-ML model", "  alpha_max: 0.7853982", "  lift: { CL0: 0.1 }",
+       "  lift:", "aerodynamics.lift: not allowed with aerodynamics.daveml (the model gives it)"},
+      {"a name the model does not have", "rudderDeflection: rudder", "rudderAngle: rudder",
+       "rudderAngle",
+       "aerodynamics.inputs.rudderAngle: F16_aero.dml has no variable named 'rudderAngle'"},
+      {"a flight quantity flightsim does not have", "rudderDeflection: rudder",
+       "rudderDeflection: pedal", "pedal",
+       "aerodynamics.inputs.rudderDeflection: expected a number in F16_aero.dml's units or one "
+       "of airspeed, alpha, beta, mach, altitude, p, q, r, elevator, aileron, rudder, throttle "
+       "(optionally with a leading '-'), got 'pedal'"},
+  };
+  for (const BadReference& row : rows) {
+    SCOPED_TRACE(row.what);
+    const std::string t = Replace(ok, row.from, row.to);
+    ExpectLoadError(t, file + ":" + std::to_string(LineOf(t, row.line_of)) + ": " + row.message);
   }
 }
 

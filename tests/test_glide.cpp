@@ -14,15 +14,9 @@ namespace {
 
 using testing::DataFile;
 
-const Aircraft& Ask21() {
-  static const Aircraft ac = LoadAircraft(DataFile("ask21.yaml")).aircraft;
-  return ac;
-}
+const Aircraft& Ask21() { return testing::BundledAircraft("ask21.yaml"); }
 
-const Aircraft& Cessna() {
-  static const Aircraft ac = LoadAircraft(DataFile("cessna172.yaml")).aircraft;
-  return ac;
-}
+const Aircraft& Cessna() { return testing::BundledAircraft("cessna172.yaml"); }
 
 TrimRequest AtSpeed(const Aircraft& ac, double speed) {
   TrimRequest r;

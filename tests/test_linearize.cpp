@@ -28,14 +28,8 @@ using testing::DataFile;
 using Jet = ceres::Jet<double, kNumStates + kNumControls>;
 using Complex = std::complex<double>;
 
-const Aircraft& B747() {
-  static const Aircraft ac = LoadAircraft(DataFile("b747-cruise.yaml")).aircraft;
-  return ac;
-}
-const Aircraft& B747Derivatives() {
-  static const Aircraft ac = LoadAircraft(DataFile("b747-derivatives.yaml")).aircraft;
-  return ac;
-}
+const Aircraft& B747() { return testing::BundledAircraft("b747-cruise.yaml"); }
+const Aircraft& B747Derivatives() { return testing::BundledAircraft("b747-derivatives.yaml"); }
 
 // Exact Jacobian [df/dx, df/du] of the model through ceres::Jet.
 Eigen::Matrix<double, kNumStates, kNumStates + kNumControls> JetJacobian(const Aircraft& ac,

@@ -16,10 +16,7 @@
 namespace flightsim::testing {
 namespace {
 
-const Aircraft& Boeing747Derivatives() {
-  static const Aircraft ac = LoadAircraft(DataFile("b747-derivatives.yaml")).aircraft;
-  return ac;
-}
+const Aircraft& Boeing747Derivatives() { return testing::BundledAircraft("b747-derivatives.yaml"); }
 
 BlockModes Lateral747() {
   const Aircraft& ac = Boeing747Derivatives();

@@ -114,11 +114,13 @@ TEST(PlotCharts, NicholsContoursAreClosedLoopGainAndPhase) {
     }
   EXPECT_GT(checked, 700);  // 721 points for each 360 deg shift that meets the window
   const PlotSeries& phase = nichols.series[11 + 4];  // the fifth phase contour: -30 deg
-  for (std::size_t i = 0; i < phase.x.size(); ++i)
-    if (std::isfinite(phase.x[i]))
+  for (std::size_t i = 0; i < phase.x.size(); ++i) {
+    if (std::isfinite(phase.x[i])) {
       EXPECT_NEAR(
           std::remainder(std::arg(closed_loop(phase.x[i], phase.y[i])) * 180 / M_PI + 30, 360.0),
           0.0, 1e-7);
+    }
+  }
 }
 
 // An integrator's curve L = 1/(s (s + 1)) runs to -1000i at 1e-3 rad/s: the frame stays around

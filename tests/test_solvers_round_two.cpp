@@ -30,10 +30,7 @@ namespace {
 
 using testing::DataFile;
 
-const Aircraft& Navion() {
-  static const Aircraft ac = LoadAircraft(DataFile("navion.yaml")).aircraft;
-  return ac;
-}
+const Aircraft& Navion() { return testing::BundledAircraft("navion.yaml"); }
 
 // ---- Trim: success is judged afresh, failures are one NoSolutionError, nothing is logged ----
 

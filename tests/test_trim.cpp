@@ -16,10 +16,7 @@ namespace {
 using testing::DataFile;
 using testing::ScaledResidual;
 
-const Aircraft& B747() {
-  static const Aircraft ac = LoadAircraft(DataFile("b747-cruise.yaml")).aircraft;
-  return ac;
-}
+const Aircraft& B747() { return testing::BundledAircraft("b747-cruise.yaml"); }
 
 // The build-up 747 is Etkin's aircraft in its own stability axes: at the reference condition
 // alpha = 0 and elevator = 0 up to CL0 = 0.654 against Cw0 = 0.65407 (alpha ~ 1.5e-5 rad),

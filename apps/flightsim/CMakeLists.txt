@@ -15,7 +15,7 @@ set(FLIGHTSIM_CLI_IO_SOURCES
 add_library(flightsim_cli_io STATIC ${FLIGHTSIM_CLI_IO_SOURCES})
 target_include_directories(flightsim_cli_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flightsim_cli_io PUBLIC flightsim PRIVATE fmt::fmt-header-only)
-target_compile_options(flightsim_cli_io PRIVATE -Wall -Wextra)
+target_compile_options(flightsim_cli_io PRIVATE ${FLIGHTSIM_WARNINGS})
 
 # One file per command; main.cpp only dispatches.
 file(GLOB FLIGHTSIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
@@ -27,7 +27,7 @@ set_target_properties(flightsim_cli PROPERTIES OUTPUT_NAME flightsim
 target_link_libraries(flightsim_cli PRIVATE flightsim_cli_io flightsim CLI11::CLI11
   fmt::fmt-header-only Threads::Threads)
 flightsim_link_static_dependencies(flightsim_cli)
-target_compile_options(flightsim_cli PRIVATE -Wall -Wextra)
+target_compile_options(flightsim_cli PRIVATE ${FLIGHTSIM_WARNINGS})
 # `flightsim --version` prints the project's version (main.cpp only).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/main.cpp PROPERTIES
   COMPILE_DEFINITIONS FLIGHTSIM_VERSION="${PROJECT_VERSION}")

@@ -132,8 +132,10 @@ void PlotSweep(const std::string& path, const Aircraft& ac, const FlightConditio
     for (int j = 0; j < 4; ++j)
       roots.series[j].x.push_back(p.h), roots.series[j].y.push_back(re[j]);
   }
-  Plot plot{ac.name + ": centre-of-gravity sweep", {margin, elevator, roots}, 1};
-  plot.condition = PlotConditionText(fc.altitude, fc.speed, fc.mach);
+  Plot plot{ac.name + ": centre-of-gravity sweep",
+            {margin, elevator, roots},
+            1,
+            PlotConditionText(fc.altitude, fc.speed, fc.mach)};
   for (PlotPanel& panel : plot.panels)
     panel.series.push_back(NeutralPointMark(s.neutral_point, panel.series));
   DrawPlot(plot, path);

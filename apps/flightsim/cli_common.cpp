@@ -36,7 +36,7 @@ Case LoadCase(const CommonOptions& o) {
   RegisterInput(o.aircraft_path);
   LoadedAircraft loaded = LoadAircraft(o.aircraft_path);
   for (const std::string& w : loaded.warnings) std::cerr << "warning: " << Printable(w) << "\n";
-  Case c{std::move(loaded.aircraft), {}};
+  Case c{std::move(loaded.aircraft), {}, {}};
   c.condition = StartCondition(c.aircraft);
   ApplyConditionFlags(o, c.condition);
   c.given = {o.altitude.has_value(), o.speed || o.eas || o.cas, o.mach.has_value(),

@@ -27,7 +27,8 @@ struct FlightCondition {
   }
 };
 
-// Mach numbers past this are outside the linear-in-Mach aerodynamic model's intended use.
+// Mach numbers past this are outside every aerodynamic model's intended use: the build-up's
+// terms are linear in Mach, and the bundled table models stop well below the transonic range.
 inline constexpr double kMaxMach = 0.95;
 
 // Validates and resolves a condition; throws InputError naming the quantity and its legal range.
@@ -57,7 +58,7 @@ inline FlightCondition ResolveCondition(const Condition& c) {
   }
   if (f.mach > kMaxMach)
     fail("Mach " + FormatNumber(f.mach) +
-         " is past 0.95: the linear Mach model is meant for subsonic flight");
+         " is past 0.95: flightsim's aerodynamic models are for subsonic flight");
   if (f.speed < kMinAirspeed)
     fail("speed " + FormatNumber(f.speed) + " m/s is below " + FormatNumber(kMinAirspeed) +
          " m/s, where the model's validity starts");
