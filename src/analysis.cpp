@@ -70,4 +70,8 @@ LoopPlant LoopPlantAt(const Aircraft& aircraft, const OperatingPoint& op, const 
                        measure);
 }
 
+SpecAnalysis LoopSpecAt(const Aircraft& aircraft, const OperatingPoint& op, const LoopSpec& spec) {
+  return AnalyzeLoopSpec(LinearModelAt(aircraft, op, Axes::kBody, AxesRule::kModelsOwn), spec);
+}
+
 }  // namespace flightsim

@@ -221,16 +221,14 @@ void RunLoopSpec(const CommonOptions& common, const TrimOptions& trim,
   const LoopSpec spec = LoadLoopSpec(options.path);
   const Case c = LoadCase(common, trim);
   const OperatingPoint op = OperatingPointOf(c, trim);
-  // The linear model of `loop`'s plant (LoopPlantAt): body axes, the axes sensors measure in.
-  const LinearizedAircraft model = LinearModelAt(c.aircraft, op, Axes::kBody, AxesRule::kModelsOwn);
+  // The linear model's closed loop checks the spec's names before a nonlinear run too.
+  const SpecAnalysis a = LoopSpecAt(c.aircraft, op, spec);
   if (options.nonlinear) {
     if (!op.trim) throw InputError(c.aircraft.name + ": --nonlinear needs an `aerodynamics` block");
-    MakeSpecPlant(model, spec);  // names checked against the model before the run
     RunNonlinear(c, *op.trim, spec, options, common.json);
     return;
   }
   if (!options.csv.empty()) throw InputError("--csv: with --spec, only with --nonlinear");
-  const SpecAnalysis a = AnalyzeLoopSpec(model, spec);
   if (common.json)
     WriteJson(c.aircraft.name, op, spec, a);
   else

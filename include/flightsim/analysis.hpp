@@ -26,6 +26,7 @@
 #include "flightsim/handling_qualities.hpp"
 #include "flightsim/linear_model.hpp"
 #include "flightsim/loop.hpp"
+#include "flightsim/loop_spec.hpp"
 #include "flightsim/mode_approximations.hpp"
 #include "flightsim/modes.hpp"
 #include "flightsim/simulation.hpp"
@@ -135,6 +136,10 @@ ResponseRuns SimulateResponse(const Aircraft& aircraft, const OperatingPoint& op
 // axes), MakeLoopPlant. AnalyzeLoop(plant, design) (loop.hpp) then closes it.
 LoopPlant LoopPlantAt(const Aircraft& aircraft, const OperatingPoint& op, const std::string& input,
                       const std::vector<std::pair<std::string, double>>& measure);
+
+// The notes' general loop (Fig. 7.2, eqs. 7.1-7.6; loop_spec.hpp) at `op`: the spec's plant
+// from the linear model in body axes (as LoopPlantAt), closed by AnalyzeLoopSpec.
+SpecAnalysis LoopSpecAt(const Aircraft& aircraft, const OperatingPoint& op, const LoopSpec& spec);
 
 // ---------------------------------------------------------------------------------------
 // Sweep: trim and modes over a grid of conditions.
