@@ -122,7 +122,7 @@ std::vector<BadInput> Cases() {
       {"step" + navion + " --input elevator --amplitude inf", 1, "--amplitude must be finite"},
       {"step" + navion + " --input elevator --amplitude 1 --duration nan", 1,
        "--duration must be > 0 s"},
-      {"step" + navion + " --input elevator --amplitude 1 --duration 1e300", 1,
+      {"step" + navion + " --input elevator --amplitude 1 --duration 1e300 --rate 10", 1,
        "integration span: duration x output rate = 1e+301 samples, more than 1e+06"},
       {"sim" + navion + " --inputs /nonexistent/in.csv", 1,
        "/nonexistent/in.csv: cannot open the inputs file"},
@@ -139,9 +139,9 @@ std::vector<BadInput> Cases() {
       {"derivs" + navion + " --speed 0.5", 1, "condition: speed 0.5 m/s is below 1 m/s"},
       {"modes" + navion + " --load-factor 3", 2, "no trim: throttle"},
       // Closed loop: unknown signals and inputs, bad gains.
-      {"loop" + b747 + " --input elevator --output gamma --pid -2,-0.5,-1", 1,
-       "--output: unknown signal 'gamma'; legal: outputs u, w, q, theta, alpha, V, v, p, r, phi, "
-       "psi, beta"},
+      {"loop" + b747 + " --input elevator --output chi --pid -2,-0.5,-1", 1,
+       "--output: unknown signal 'chi'; legal: outputs u, w, q, theta, alpha, V, v, p, r, phi, "
+       "psi, beta, nz, nz_sensor, altitude, gamma, ay"},
       {"loop" + b747 + " --input flaps --output theta --pid -2,0,0", 1,
        "--input: unknown control 'flaps'; legal: elevator, throttle, aileron, rudder"},
       {"loop" + b747 + " --input elevator --output theta --pid nan,0,0", 1,

@@ -101,7 +101,7 @@ TEST(CliLinear, ErrorsAreOneLineExitOneNothingOnStdout) {
   const std::string b747 = Data("b747-cruise.yaml"), derivs = Data("b747-derivatives.yaml");
   const ErrorCase cases[] = {
       {"tf " + b747 + " --input aileron --output theta", "decoupled"},
-      {"tf " + b747 + " --output gamma", "legal: outputs u, w, q, theta, alpha, V, v, p"},
+      {"tf " + b747 + " --output chi", "legal: outputs u, w, q, theta, alpha, V, v, p"},
       {"tf " + b747 + " --input flaps", "legal: elevator, throttle, aileron, rudder"},
       {"tf " + derivs + " --speed 200", "--speed: "},
       {"freq " + b747 + " --wmin 0", "--wmin"},

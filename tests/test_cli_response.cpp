@@ -24,7 +24,7 @@ constexpr const char* kHeader =
 
 TEST(CliResponse, StepCsvHasTheInterfaceColumns) {
   const CliResult r = RunCli("step " + Data("b747-cruise.yaml") +
-                             " --input elevator --amplitude 1 --duration 20 --csv -");
+                             " --input elevator --amplitude 1 --duration 20 --rate 10 --csv -");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out.substr(0, r.out.find('\n')), kHeader);
   const auto rows = ParseCsv(r.out);
@@ -97,8 +97,8 @@ TEST(CliResponse, SameCommandTwiceIsByteIdentical) {
 }
 
 TEST(CliResponse, CompareWritesTheLinearRunBesideTheNonlinearOne) {
-  const std::string step =
-      "step " + Data("b747-cruise.yaml") + " --input elevator --amplitude 0.5 --duration 30";
+  const std::string step = "step " + Data("b747-cruise.yaml") +
+                           " --input elevator --amplitude 0.5 --duration 30 --rate 10";
   const CliResult both = RunCli(step + " --compare --csv -");
   ASSERT_EQ(both.status, 0) << both.err;
   // The columns exactly as README documents them: the interface's, then the linear run's

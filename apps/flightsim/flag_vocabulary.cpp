@@ -50,6 +50,8 @@ constexpr Word kVocabulary[] = {
     {"SweepCg(h_begin, h_end, h_step)", "--cg"},
     {"MakeStateSpace(input)", "--input"},
     {"MakeStateSpace(output)", "--output"},
+    {"OutputSignalBlock(input)", "--input"},
+    {"OutputSignalBlock(output)", "--output"},
     {"LoopDesign::kp/ki/kd", "--pid"},
     {"LoopDesign::derivative_filter", "--derivative-filter"},
     {"LoopDesign::sensor_gain", "--sensor-gain"},

@@ -2,7 +2,10 @@
 // loop): the aircraft, its small-perturbation model and --input/--output.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cli.hpp"
 #include "flightsim/linear_model.hpp"
@@ -12,8 +15,9 @@ namespace flightsim::cli {
 
 struct BlockOptions {
   std::string input = "elevator", output = "theta";
+  std::optional<double> sensor_x;  // m, body x of nz_sensor ahead of the centre of mass
 };
-// Adds --input and --output (with the legal names in the help).
+// Adds --input, --output (with the legal names in the help) and --sensor-x.
 void AddBlockOptions(CLI::App* command, BlockOptions& options);
 
 struct LinearCase {
@@ -25,9 +29,23 @@ struct LinearCase {
 };
 
 // The case of the flags at its operating point (OperatingPointOf) and the small-perturbation
-// model there in stability axes (LinearModelAt).
+// model there in stability axes (LinearModelAt). The block of a state, alpha, V or beta comes
+// from that model (MakeStateSpace); that of nz, nz_sensor, altitude, gamma or ay from the
+// body-axes model's output signals (OutputSignalBlock), which needs a trim.
 LinearCase LoadLinearCase(const CommonOptions& common, const TrimOptions& trim,
                           const BlockOptions& block);
+
+// InputError naming `flag` for a signal of `measure` that is neither a decoupled block's
+// (MakeStateSpace) nor an output signal (OutputSignalsAt), with the legal names.
+void RequireKnownSignals(const std::vector<std::pair<std::string, double>>& measure,
+                         const std::string& flag);
+
+// The block from `input` to the measured combination `measure` when it names an output signal
+// that is not a state (NeedsOutputSignals): OutputSignalBlock of the body-axes model at the
+// trim. InputError for a case without a trim (a stability-derivatives file).
+StateSpace OutputSignalBlockAt(const Case& c, const OperatingPoint& op, const std::string& input,
+                               const std::vector<std::pair<std::string, double>>& measure,
+                               double sensor_x);
 
 // --json owns stdout: with --plot - (the terminal picture on stdout) it is an InputError.
 void RequireJsonAloneOnStdout(const CommonOptions& common, const std::string& plot_path);

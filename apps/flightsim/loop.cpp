@@ -6,15 +6,19 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli.hpp"
 #include "commands.hpp"
 #include "flightsim/analysis.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/loop_simulation.hpp"
+#include "flightsim/output_signals.hpp"
+#include "linear_block.hpp"
 #include "output_file.hpp"
 #include "plot.hpp"
 #include "plot_charts.hpp"
@@ -27,6 +31,7 @@ struct Options {
   CommonOptions common;
   TrimOptions trim;
   std::string input, output, measure;
+  std::optional<double> sensor_x;  // m, nz_sensor's position
   std::vector<double> pid;
   LoopDesign design;
   double reference = 1.0;
@@ -62,19 +67,20 @@ Measure ParseMeasure(const Options& o) {
   return m;
 }
 
-bool IsAngle(const std::string& signal) {
-  return signal != "u" && signal != "w" && signal != "V" && signal != "v";
-}
 bool IsRate(const std::string& s) { return s == "p" || s == "q" || s == "r"; }
 
-// Display scale of the measured signal: deg (deg/s) for angles and rates, m/s for velocities.
+// Display scale of the measured signal: deg (deg/s) for angles and rates, m/s for velocities,
+// g for a load factor, m for altitude, m/s^2 for ay.
 struct Unit {
   double scale;
   std::string name;
 };
 Unit UnitOf(const Measure& m) {
   const std::string& s = m.front().first;
-  if (!IsAngle(s)) return {1.0, "m/s"};
+  if (s == "u" || s == "w" || s == "V" || s == "v") return {1.0, "m/s"};
+  if (s == "nz" || s == "nz_sensor") return {1.0, "g"};
+  if (s == "altitude") return {1.0, "m"};
+  if (s == "ay") return {1.0, "m/s^2"};
   return {1.0 / kDegToRad, IsRate(s) ? "deg/s" : "deg"};
 }
 
@@ -352,11 +358,14 @@ void AddLoopCommand(CLI::App& app) {
                   "Control the loop drives: elevator, throttle, aileron, rudder")
       ->required();
   auto* out = cmd->add_option("--output", o->output,
-                              "Measured signal: u, w, q, theta, alpha, V, v, p, r, phi, psi, beta");
+                              "Measured signal: u, w, q, theta, alpha, V, nz, nz_sensor, altitude, "
+                              "gamma (longitudinal); v, p, r, phi, psi, beta, ay (lateral)");
   auto* meas =
       cmd->add_option("--measure", o->measure,
                       "Measured combination SIGNAL=GAIN,... of one block (e.g. q=1,theta=0.5)");
   out->excludes(meas);
+  cmd->add_option("--sensor-x", o->sensor_x,
+                  "Body x of the nz_sensor signal, m ahead of the centre of mass (default 0)");
   cmd->add_option("--pid", o->pid,
                   "KP,KI,KD: J(s) = KI/s + KP + KD s/(tau_d s + 1), SI per rad of error")
       ->delimiter(',')
@@ -399,7 +408,21 @@ void AddLoopCommand(CLI::App& app) {
     const OperatingPoint op = OperatingPointOf(c, o->trim);
     if (o->nonlinear && !op.trim)
       throw InputError(c.aircraft.name + ": --nonlinear needs an `aerodynamics` block");
-    const LoopPlant plant = LoopPlantAt(c.aircraft, op, o->input, measure);
+    // A state, alpha, V or beta: the decoupled body-axes blocks; an output signal (nz, ...):
+    // the body-axes model's C and D rows (OutputSignalBlock).
+    RequireKnownSignals(measure, o->output.empty() ? "--measure" : "--output");
+    const bool output_signals = NeedsOutputSignals(measure);
+    if (o->sensor_x && std::none_of(measure.begin(), measure.end(),
+                                    [](const auto& m) { return m.first == "nz_sensor"; }))
+      throw InputError("--sensor-x: places the nz_sensor output; measure nz_sensor");
+    if (o->nonlinear && output_signals)
+      throw InputError(
+          "--nonlinear: the nonlinear closed loop measures states, alpha, V and beta only; "
+          "nz, nz_sensor, altitude, gamma and ay close the linear loop (drop --nonlinear)");
+    const LoopPlant plant =
+        output_signals
+            ? LoopPlantOf(OutputSignalBlockAt(c, op, o->input, measure, o->sensor_x.value_or(0)))
+            : LoopPlantAt(c.aircraft, op, o->input, measure);
     if (o->nonlinear) {
       MakeCompensator(o->design);  // bad design flags fail before the run
       RunNonlinear(*o, c, *op.trim, measure, unit);

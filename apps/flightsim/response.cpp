@@ -12,12 +12,13 @@
 #include <optional>
 #include <stdexcept>
 
-#include "flightsim/air_data.hpp"
 #include "flightsim/analysis.hpp"
 #include "flightsim/digits.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/linear_model.hpp"
 #include "flightsim/linearize.hpp"
+#include "flightsim/response_signals.hpp"
+#include "flightsim/sampling.hpp"
 #include "flightsim/simulation.hpp"
 #include "flightsim/trim.hpp"
 #include "output_file.hpp"
@@ -25,30 +26,6 @@
 
 namespace flightsim::cli {
 namespace {
-
-// The interface's CSV columns, in order; the derived ones after the 12 states.
-enum Derived : int { kAirspeed = kNumStates, kAlpha, kBeta, kAltitude };
-constexpr int kNumSignals = kNumStates + 4 + kNumControls;
-constexpr const char* kSignalNames[kNumSignals] = {
-    "x",     "y",   "z", "u",     "v",    "w",        "p",        "q",       "r",      "phi",
-    "theta", "psi", "V", "alpha", "beta", "altitude", "elevator", "aileron", "rudder", "throttle"};
-
-// Every signal of one sample: states, V, alpha, beta, altitude, controls (SI, rad).
-std::array<double, kNumSignals> Signals(const SimulationResult& r, std::size_t k) {
-  std::array<double, kNumSignals> s;
-  const StateVector<double> x = r.trajectory.State(k);
-  for (int i = 0; i < kNumStates; ++i) s[i] = x[i];
-  Environment env;
-  env.reference_altitude = r.reference_altitude;
-  const double altitude = r.reference_altitude - x[kZ];
-  const AirData<double> air = ComputeAirData(Vector3<double>(x.segment<3>(kU)), altitude, env);
-  s[kAirspeed] = air.V;
-  s[kAlpha] = air.alpha;
-  s[kBeta] = air.beta;
-  s[kAltitude] = altitude;
-  for (int c = 0; c < kNumControls; ++c) s[kNumStates + 4 + c] = r.controls[k][c];
-  return s;
-}
 
 // The runs of one response: the nonlinear model, the linear one (--linear), or both on the same
 // time grid (--compare: RunResponse makes both end at the same time, so they have one grid).
@@ -61,17 +38,40 @@ struct Runs {
 };
 
 // The CSV: the interface's columns of the main run, then under --compare the linear run's
-// states, V, alpha, beta, altitude as lin_* columns.
-std::string Csv(const Runs& runs) {
-  std::vector<CsvColumn> linear;
+// states, V, alpha, beta, altitude as lin_* columns; with --outputs the output signals nz,
+// nz_sensor, gamma, ay of the main run after them (and lin_nz, ... under --compare).
+std::string Csv(const Runs& runs, const std::vector<CsvColumn>& outputs) {
+  std::vector<CsvColumn> extra;
   if (runs.Both())
-    for (int i = 0; i < kNumStates + 4; ++i) {
-      CsvColumn column{std::string("lin_") + kSignalNames[i], {}};
+    for (int i = 0; i < kResponseControls; ++i) {
+      CsvColumn column{std::string("lin_") + kResponseSignalNames[i], {}};
       for (std::size_t k = 0; k < runs.Size(); ++k)
-        column.values.push_back(Signals(*runs.linear, k)[i]);
-      linear.push_back(column);
+        column.values.push_back(ResponseSignalsAt(*runs.linear, k)[i]);
+      extra.push_back(column);
     }
-  return ResponseCsv(runs.Main(), linear);
+  extra.insert(extra.end(), outputs.begin(), outputs.end());
+  return ResponseCsv(runs.Main(), extra);
+}
+
+// The --outputs columns: each run's output signals (NonlinearResponseOutputs, or
+// LinearResponseOutputs for a linear run), the main run's first, lin_* after under --compare.
+std::vector<CsvColumn> OutputColumns(const Case& c, const TrimResult& start,
+                                     const InputHistory& inputs, const Runs& runs,
+                                     double sensor_x) {
+  std::vector<CsvColumn> columns;
+  auto add = [&](const std::vector<ResponseOutputVector>& values, const std::string& prefix) {
+    for (int i = 0; i < kNumResponseOutputs; ++i) {
+      CsvColumn column{prefix + kResponseOutputNames[i], {}};
+      for (const ResponseOutputVector& v : values) column.values.push_back(v[i]);
+      columns.push_back(column);
+    }
+  };
+  if (runs.nonlinear)
+    add(NonlinearResponseOutputs(c.aircraft, start, inputs, *runs.nonlinear, sensor_x), "");
+  if (runs.linear)
+    add(LinearResponseOutputs(c.aircraft, start, inputs, *runs.linear, sensor_x),
+        runs.Both() ? "lin_" : "");
+  return columns;
 }
 
 // Display scale and unit of each signal in the summary and the plot.
@@ -81,19 +81,19 @@ struct Display {
 };
 Display DisplayOf(int signal) {
   if (signal >= kP && signal <= kR) return {1 / kDegToRad, "deg/s"};
-  if ((signal >= kPhi && signal <= kPsi) || signal == kAlpha || signal == kBeta)
+  if ((signal >= kPhi && signal <= kPsi) || signal == kResponseAlpha || signal == kResponseBeta)
     return {1 / kDegToRad, "deg"};
-  if (signal >= kNumStates + 4 && signal != kNumStates + 4 + kThrottle)
+  if (signal >= kResponseControls && signal != kResponseControls + kThrottle)
     return {1 / kDegToRad, "deg"};
-  if (signal == kThrottle + kNumStates + 4) return {1, ""};
+  if (signal == kResponseControls + kThrottle) return {1, ""};
   if (signal >= kU && signal <= kW) return {1, "m/s"};
-  if (signal == kAirspeed) return {1, "m/s"};
+  if (signal == kResponseAirspeed) return {1, "m/s"};
   return {1, "m"};
 }
 
 std::vector<int> MainSignals(bool lateral) {
-  if (lateral) return {kBeta, kPhi, kP, kR, kPsi};
-  return {kTheta, kAlpha, kQ, kAirspeed, kAltitude};
+  if (lateral) return {kResponseBeta, kPhi, kP, kR, kPsi};
+  return {kTheta, kResponseAlpha, kQ, kResponseAirspeed, kResponseAltitude};
 }
 
 // The variables of the summary: the longitudinal ones, then the lateral ones.
@@ -127,13 +127,13 @@ struct Difference {
 
 std::vector<Difference> Differences(const Runs& runs) {
   std::vector<Difference> out;
-  const std::array<double, kNumSignals> start = Signals(*runs.nonlinear, 0);
+  const ResponseSignalVector start = ResponseSignalsAt(*runs.nonlinear, 0);
   for (int i : ShownSignals()) {
     Difference d;
     d.signal = i;
     for (std::size_t k = 0; k < runs.Size(); ++k) {
-      const double nl = Signals(*runs.nonlinear, k)[i];
-      const double diff = std::abs(Signals(*runs.linear, k)[i] - nl);
+      const double nl = ResponseSignalsAt(*runs.nonlinear, k)[i];
+      const double diff = std::abs(ResponseSignalsAt(*runs.linear, k)[i] - nl);
       if (diff > d.largest) {
         d.largest = diff;
         d.t = runs.nonlinear->trajectory.t[k];
@@ -159,8 +159,8 @@ std::string DifferencesText(const Runs& runs) {
     const std::string ratio = none || negligible(d.excursion)
                                   ? "-"
                                   : fmt::format("{:.3g} %", 100 * d.largest / d.excursion);
-    s += fmt::format("  {:<10} {:14.6g} {:>10} {:20.6g} {:>9}  {}\n", kSignalNames[d.signal],
-                     none ? 0.0 : d.largest * disp.scale, at,
+    s += fmt::format("  {:<10} {:14.6g} {:>10} {:20.6g} {:>9}  {}\n",
+                     kResponseSignalNames[d.signal], none ? 0.0 : d.largest * disp.scale, at,
                      negligible(d.excursion) ? 0.0 : d.excursion * disp.scale, ratio, disp.unit);
   }
   return s;
@@ -201,8 +201,27 @@ const char* ModelName(const Runs& runs) {
   return runs.nonlinear ? "nonlinear" : "linear";
 }
 
+// The one line that says where the output rate came from when --rate was not given.
+std::string SamplingText(const SampleRate& s) {
+  if (s.time == 0)
+    return fmt::format("sampling   {:g} Hz (no --rate; the model has no mode faster than that)\n",
+                       s.rate);
+  const std::string lambda =
+      s.eigenvalue.imag() == 0.0
+          ? fmt::format("{:.4g} 1/s", s.eigenvalue.real())
+          : fmt::format("{:.4g} {} {:.4g}i 1/s", s.eigenvalue.real(),
+                        s.eigenvalue.imag() < 0 ? "-" : "+", std::abs(s.eigenvalue.imag()));
+  return fmt::format(
+      "sampling   {:g} Hz (no --rate): {:g} samples in the {} mode's {} {:.4g} s (lambda {}){}\n",
+      s.rate, kSamplesPerFastestTime, s.mode, s.period ? "period" : "time constant", s.time, lambda,
+      s.capped                      ? fmt::format(", capped at {:g} Hz", kMaxAutomaticRate)
+      : s.rate == kMinAutomaticRate ? fmt::format(", at least {:g} Hz", kMinAutomaticRate)
+                                    : "");
+}
+
 std::string Summary(const Case& c, const TrimResult& trim, const ResponseInput& input,
-                    const Runs& runs, const ResponseOptions& o) {
+                    const Runs& runs, const ResponseOptions& o, double rate,
+                    const std::optional<SampleRate>& sampling) {
   const SimulationResult& r = runs.Main();
   std::string s = c.aircraft.name + "\n" + ConditionText(trim.condition);
   s += runs.reference_only ? fmt::format(
@@ -215,25 +234,26 @@ std::string Summary(const Case& c, const TrimResult& trim, const ResponseInput& 
                                        : "linearized model";
   const std::size_t last = runs.Size() - 1;
   s += fmt::format("response   {} ({}), {:g} s at {:g} Hz\n", input.description, model,
-                   r.trajectory.t[last], o.rate);
+                   r.trajectory.t[last], rate);
+  if (sampling) s += SamplingText(*sampling);
   if (const std::optional<std::string> stop = StopMessage(runs)) s += "stopped    " + *stop + "\n";
-  const std::array<double, kNumSignals> fin = Signals(r, last);
+  const ResponseSignalVector fin = ResponseSignalsAt(r, last);
   s += fmt::format(
       "final      t {:.2f} s, V {:.3f} m/s, alpha {:.4f} deg, theta {:.4f} deg, "
       "altitude {:.2f} m{}\n",
-      r.trajectory.t[last], fin[kAirspeed], fin[kAlpha] / kDegToRad, fin[kTheta] / kDegToRad,
-      fin[kAltitude], runs.Both() ? " (nonlinear)" : "");
+      r.trajectory.t[last], fin[kResponseAirspeed], fin[kResponseAlpha] / kDegToRad,
+      fin[kTheta] / kDegToRad, fin[kResponseAltitude], runs.Both() ? " (nonlinear)" : "");
   s += fmt::format("  {:<10} {:>14} {:>14} {:>14}\n", "", "min", "max", "final");
   for (int i : ShownSignals()) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (std::size_t k = 0; k <= last; ++k) {
-      const double v = Signals(r, k)[i];
+      const double v = ResponseSignalsAt(r, k)[i];
       lo = std::min(lo, v);
       hi = std::max(hi, v);
     }
     const Display d = DisplayOf(i);
     auto show = [](double v) { return std::abs(v) < 5e-10 ? 0.0 : v; };
-    s += fmt::format("  {:<10} {:14.6g} {:14.6g} {:14.6g}  {}\n", kSignalNames[i],
+    s += fmt::format("  {:<10} {:14.6g} {:14.6g} {:14.6g}  {}\n", kResponseSignalNames[i],
                      show(lo * d.scale), show(hi * d.scale), show(fin[i] * d.scale), d.unit);
   }
   if (runs.Both()) s += DifferencesText(runs);
@@ -241,14 +261,14 @@ std::string Summary(const Case& c, const TrimResult& trim, const ResponseInput& 
 }
 
 void WriteFinalJson(JsonWriter& json, const SimulationResult& r, std::size_t last) {
-  const std::array<double, kNumSignals> fin = Signals(r, last);
+  const ResponseSignalVector fin = ResponseSignalsAt(r, last);
   json.BeginObject().Field("t", r.trajectory.t[last]);
-  for (int i = 0; i < kNumSignals; ++i) json.Field(kSignalNames[i], fin[i]);
+  for (int i = 0; i < kNumResponseSignals; ++i) json.Field(kResponseSignalNames[i], fin[i]);
   json.EndObject();
 }
 
 std::string Json(const Case& c, const TrimResult& trim, const ResponseInput& input,
-                 const Runs& runs, const ResponseOptions& o) {
+                 const Runs& runs, double rate) {
   const SimulationResult& r = runs.Main();
   const std::size_t last = runs.Size() - 1;
   const double t_end = r.trajectory.t[last];
@@ -256,7 +276,7 @@ std::string Json(const Case& c, const TrimResult& trim, const ResponseInput& inp
   BeginCaseJson(json, c.aircraft.name, trim.condition, trim);
   json.Key("input").BeginObject().Field("kind", input.kind).Field("description", input.description);
   json.EndObject();
-  json.Field("model", ModelName(runs)).Field("rate", o.rate).Field("duration", t_end);
+  json.Field("model", ModelName(runs)).Field("rate", rate).Field("duration", t_end);
   const std::optional<std::string> stop = StopMessage(runs);
   json.Key("stop").BeginObject().Field("completed", !stop);
   json.Field("time", t_end);
@@ -278,7 +298,10 @@ std::string Json(const Case& c, const TrimResult& trim, const ResponseInput& inp
     WriteStatsJson(json, runs.linear->stats);
     json.EndObject().Key("differences").BeginObject();
     for (const Difference& d : Differences(runs)) {
-      json.Key(kSignalNames[d.signal]).BeginObject().Field("largest", d.largest).Field("t", d.t);
+      json.Key(kResponseSignalNames[d.signal])
+          .BeginObject()
+          .Field("largest", d.largest)
+          .Field("t", d.t);
       json.Field("excursion", d.excursion).EndObject();
     }
     json.EndObject();
@@ -296,15 +319,15 @@ PlotName PlotNameOf(int signal) {
   switch (signal) {
     case kTheta:
       return {"pitch angle", "θ"};
-    case kAlpha:
+    case kResponseAlpha:
       return {"angle of attack", "α"};
     case kQ:
       return {"pitch rate", "q"};
-    case kAirspeed:
+    case kResponseAirspeed:
       return {"airspeed", "V"};
-    case kAltitude:
+    case kResponseAltitude:
       return {"altitude", "h"};
-    case kBeta:
+    case kResponseBeta:
       return {"sideslip angle", "β"};
     case kPhi:
       return {"bank angle", "φ"};
@@ -315,7 +338,7 @@ PlotName PlotNameOf(int signal) {
     case kPsi:
       return {"heading", "ψ"};
     default:
-      return {kSignalNames[signal], kSignalNames[signal]};
+      return {kResponseSignalNames[signal], kResponseSignalNames[signal]};
   }
 }
 
@@ -355,7 +378,7 @@ PlotPanel ControlPanel(const ResponseInput& input, double t_end, const std::vect
                                              : std::string("Δ control"),
                         unit);
   for (int k : controls) {
-    const double scale = DisplayOf(kNumStates + 4 + k).scale;
+    const double scale = DisplayOf(kResponseControls + k).scale;
     in.series.push_back(HistorySeries(
         kControlNames[k], input.history, t_end,
         [&](const ControlVector<double>& u, const Eigen::Vector3d&) { return u[k] * scale; }));
@@ -411,7 +434,7 @@ Plot ResponsePlot(const Case& c, const TrimResult& trim, const ResponseInput& in
       series.dashed = run == &runs.linear;
       for (std::size_t k = 0; k < runs.Size(); ++k) {
         series.x.push_back((*run)->trajectory.t[k]);
-        series.y.push_back(Signals(**run, k)[i] * d.scale);
+        series.y.push_back(ResponseSignalsAt(**run, k)[i] * d.scale);
       }
       panel.series.push_back(series);
     }
@@ -426,11 +449,11 @@ Plot ResponsePlot(const Case& c, const TrimResult& trim, const ResponseInput& in
 
 std::string ResponseCsv(const SimulationResult& r, const std::vector<CsvColumn>& extra) {
   std::string out = "t";
-  for (const char* name : kSignalNames) out.append(",").append(name);
+  for (const char* name : kResponseSignalNames) out.append(",").append(name);
   for (const CsvColumn& c : extra) out.append(",").append(c.name);
   out += '\n';
   // The rows written in place into room for the longest numbers, then cut to what they took.
-  const std::size_t header = out.size(), columns = 1 + kNumSignals + extra.size();
+  const std::size_t header = out.size(), columns = 1 + kNumResponseSignals + extra.size();
   out.resize(header + r.trajectory.t.size() * columns * (MaxDigitsChars(10) + 1));
   char* p = out.data() + header;
   const auto column = [&p](double v) {
@@ -439,7 +462,7 @@ std::string ResponseCsv(const SimulationResult& r, const std::vector<CsvColumn>&
   };
   for (std::size_t k = 0; k < r.trajectory.t.size(); ++k) {
     p = WriteDigits(p, r.trajectory.t[k], 10);
-    for (double v : Signals(r, k)) column(v);
+    for (double v : ResponseSignalsAt(r, k)) column(v);
     for (const CsvColumn& c : extra) column(c.values[k]);
     *p++ = '\n';
   }
@@ -451,7 +474,9 @@ void AddResponseOptions(CLI::App* cmd, ResponseOptions& o) {
   AddCommonOptions(cmd, o.common);
   AddTrimOptions(cmd, o.trim);
   cmd->add_option("--duration", o.duration, "Simulated time, s");
-  cmd->add_option("--rate", o.rate, "Output samples per second, Hz (default 10)");
+  cmd->add_option("--rate", o.rate,
+                  "Output samples per second, Hz (default: 20 in the fastest mode's time "
+                  "constant or period, 10 to 1000 Hz)");
   cmd->add_option("--rtol", o.rtol, "CVODE relative tolerance (default 1e-8)");
   cmd->add_option("--atol", o.atol, "CVODE absolute tolerance, every state (default 1e-8)");
   cmd->add_option("--wind", o.wind, "Constant wind X,Y,Z, m/s, earth axes (z down)")
@@ -459,6 +484,10 @@ void AddResponseOptions(CLI::App* cmd, ResponseOptions& o) {
       ->expected(3);
   cmd->add_option("--csv", o.csv, "Write the time history as CSV (- for stdout)");
   cmd->add_option("--plot", o.plot, "Draw the main variables: FILE.svg, FILE.png or - (terminal)");
+  cmd->add_flag("--outputs", o.outputs,
+                "Add the output signals nz, nz_sensor, gamma, ay to the CSV (after its columns)");
+  cmd->add_option("--sensor-x", o.sensor_x,
+                  "Body x of nz_sensor, m ahead of the centre of mass (with --outputs; default 0)");
   cmd->add_flag("--stats", o.stats, "CVODE statistics on stderr");
   CLI::Option* linear = cmd->add_flag(
       "--linear", o.linear, "Run the input through the model linearized at the trim (body axes)");
@@ -471,8 +500,16 @@ void RunResponse(const ResponseOptions& o, const ResponseInput& input, double de
   const bool csv_stdout = o.csv == "-", plot_stdout = o.plot == "-";
   if (csv_stdout + plot_stdout + o.common.json > 1)
     throw InputError("--csv -, --plot - and --json all write on stdout: choose one");
+  if (o.outputs && o.csv.empty())
+    throw InputError("--outputs: adds the output-signal columns to the CSV; give --csv FILE");
+  if (o.sensor_x && !o.outputs)
+    throw InputError("--sensor-x: places the nz_sensor column of --outputs; give --outputs");
   const Case c = LoadCase(o.common, o.trim);
   const OperatingPoint op = OperatingPointOf(c, o.trim);
+  if (o.outputs && !op.trim)
+    throw InputError("--outputs: " + c.aircraft.name +
+                     " is a stability-derivatives file; the output signals need the nonlinear "
+                     "model (an `aerodynamics` block)");
   // Without a trim (a stability-derivatives file) the run starts from the reference: --linear
   // only.
   if (!op.trim && !o.linear)
@@ -489,7 +526,11 @@ void RunResponse(const ResponseOptions& o, const ResponseInput& input, double de
     request.inputs.AddWind(wind);
   }
   request.options.duration = o.duration.value_or(default_duration);
-  request.options.rate = o.rate;
+  // Without --rate: from the fastest mode of the linearization at the operating point.
+  std::optional<SampleRate> sampling;
+  if (!o.rate)
+    sampling = RateForFastestMode(LinearModelAt(c.aircraft, op, Axes::kBody, AxesRule::kModelsOwn));
+  request.options.rate = o.rate ? *o.rate : sampling->rate;
   request.options.integrator.rtol = o.rtol;
   request.options.integrator.atol = o.atol;
   request.nonlinear = !o.linear;
@@ -501,13 +542,16 @@ void RunResponse(const ResponseOptions& o, const ResponseInput& input, double de
   runs.linear = std::move(simulated.linear);
   runs.reference_only = !op.trim;
 
-  if (!o.csv.empty()) WriteFileAtomically(o.csv, Csv(runs));
+  if (!o.csv.empty())
+    WriteFileAtomically(o.csv, Csv(runs, o.outputs ? OutputColumns(c, trim, request.inputs, runs,
+                                                                   o.sensor_x.value_or(0))
+                                                   : std::vector<CsvColumn>{}));
   if (o.stats) std::cerr << StatsText(runs, o);
   if (!o.plot.empty()) DrawPlot(ResponsePlot(c, trim, input, runs), o.plot);
   if (o.common.json)
-    std::cout << Json(c, trim, input, runs, o);
+    std::cout << Json(c, trim, input, runs, request.options.rate);
   else if (o.csv.empty() && !plot_stdout)
-    std::cout << Summary(c, trim, input, runs, o);
+    std::cout << Summary(c, trim, input, runs, o, request.options.rate, sampling);
   if (const std::optional<std::string> stop = StopMessage(runs)) throw NoSolutionError(*stop);
 }
 

@@ -21,13 +21,15 @@ struct ResponseOptions {
   CommonOptions common;
   TrimOptions trim;
   std::optional<double> duration;  // s
-  double rate = 10;                // Hz
+  std::optional<double> rate;      // Hz; none: from the fastest mode (RateForFastestMode)
   double rtol = 1e-8, atol = 1e-8;
   std::vector<double> wind;  // earth axes, m/s
   std::string csv, plot;
   bool stats = false;
-  bool linear = false;   // the linearized model instead of the nonlinear one
-  bool compare = false;  // both, side by side
+  bool linear = false;             // the linearized model instead of the nonlinear one
+  bool compare = false;            // both, side by side
+  bool outputs = false;            // the output signals as CSV columns
+  std::optional<double> sensor_x;  // m, nz_sensor's position
 };
 
 // Adds the aircraft, condition, trim, integration and output options.

@@ -24,6 +24,8 @@
 #include "flightsim/mode_approximations.hpp"
 #include "flightsim/modes.hpp"
 #include "flightsim/output_signals.hpp"
+#include "flightsim/response_signals.hpp"
+#include "flightsim/sampling.hpp"
 #include "flightsim/simulation.hpp"
 #include "flightsim/state_space.hpp"
 #include "flightsim/transfer.hpp"

@@ -6,7 +6,6 @@
 #include <string_view>
 #include <utility>
 
-#include "flightsim/air_data.hpp"
 #include "flightsim/aircraft_file.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/linearize.hpp"
@@ -147,22 +146,12 @@ InputHistory PulseHistory(const std::string& shape, const std::string& input, do
   throw std::logic_error("PulseHistory: unknown shape '" + shape + "'");
 }
 
-const char* const kResponseSignalNames[kNumResponseSignals] = {
-    "x",     "y",   "z", "u",     "v",    "w",        "p",        "q",       "r",      "phi",
-    "theta", "psi", "V", "alpha", "beta", "altitude", "elevator", "aileron", "rudder", "throttle"};
-
 Eigen::MatrixXd ResponseSignals(const SimulationResult& r) {
   const std::size_t n = r.trajectory.t.size();
   Eigen::MatrixXd s(n, kNumResponseSignals);
-  Environment env;
-  env.reference_altitude = r.reference_altitude;
   for (std::size_t k = 0; k < n; ++k) {
-    const StateVector<double> x = r.trajectory.State(k);
-    const double altitude = r.reference_altitude - x[kZ];
-    const AirData<double> air = ComputeAirData(Vector3<double>(x.segment<3>(kU)), altitude, env);
-    s.row(k).head<kNumStates>() = x.transpose();
-    s.row(k).segment<4>(kNumStates) << air.V, air.alpha, air.beta, altitude;
-    s.row(k).tail<kNumControls>() = r.controls[k].transpose();
+    const ResponseSignalVector row = ResponseSignalsAt(r, k);
+    for (int i = 0; i < kNumResponseSignals; ++i) s(k, i) = row[i];
   }
   return s;
 }

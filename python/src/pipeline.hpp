@@ -16,6 +16,7 @@
 #include "flightsim/handling_qualities.hpp"
 #include "flightsim/inputs.hpp"
 #include "flightsim/loop.hpp"
+#include "flightsim/response_signals.hpp"
 #include "flightsim/simulation.hpp"
 #include "flightsim/state_space.hpp"
 #include "flightsim/transfer.hpp"
@@ -108,10 +109,8 @@ ResponseRuns Respond(const OperatingPoint& point, const ResponseArguments& argum
 InputHistory PulseHistory(const std::string& shape, const std::string& input, double amplitude,
                           double width, double start);
 
-// The interface's CSV columns after `t` (the states, V, alpha, beta, altitude, the absolute
-// controls), one row per sample of a run, SI and radians.
-inline constexpr int kNumResponseSignals = kNumStates + 4 + kNumControls;
-extern const char* const kResponseSignalNames[kNumResponseSignals];
+// The interface's CSV columns after `t` (ResponseSignalsAt: the states, V, alpha, beta,
+// altitude, the absolute controls), one row per sample of a run, SI and radians.
 Eigen::MatrixXd ResponseSignals(const SimulationResult& run);
 
 // Sweep over altitudes x (speeds or machs) at the file's condition, straight flight; each point
