@@ -70,6 +70,10 @@ LoopPlant LoopPlantAt(const Aircraft& aircraft, const OperatingPoint& op, const 
                        measure);
 }
 
+SampleRate ResponseRateAt(const Aircraft& aircraft, const OperatingPoint& op) {
+  return RateForFastestMode(LinearModelAt(aircraft, op, Axes::kBody, AxesRule::kModelsOwn));
+}
+
 SpecAnalysis LoopSpecAt(const Aircraft& aircraft, const OperatingPoint& op, const LoopSpec& spec) {
   return AnalyzeLoopSpec(LinearModelAt(aircraft, op, Axes::kBody, AxesRule::kModelsOwn), spec);
 }

@@ -528,8 +528,7 @@ void RunResponse(const ResponseOptions& o, const ResponseInput& input, double de
   request.options.duration = o.duration.value_or(default_duration);
   // Without --rate: from the fastest mode of the linearization at the operating point.
   std::optional<SampleRate> sampling;
-  if (!o.rate)
-    sampling = RateForFastestMode(LinearModelAt(c.aircraft, op, Axes::kBody, AxesRule::kModelsOwn));
+  if (!o.rate) sampling = ResponseRateAt(c.aircraft, op);
   request.options.rate = o.rate ? *o.rate : sampling->rate;
   request.options.integrator.rtol = o.rtol;
   request.options.integrator.atol = o.atol;

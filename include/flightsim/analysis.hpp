@@ -29,6 +29,7 @@
 #include "flightsim/loop_spec.hpp"
 #include "flightsim/mode_approximations.hpp"
 #include "flightsim/modes.hpp"
+#include "flightsim/sampling.hpp"
 #include "flightsim/simulation.hpp"
 #include "flightsim/trim.hpp"
 
@@ -127,6 +128,10 @@ struct ResponseRuns {
 // Throws InputError for neither run, or for the nonlinear run of a stability-derivative set.
 ResponseRuns SimulateResponse(const Aircraft& aircraft, const OperatingPoint& op,
                               const ResponseRequest& request);
+
+// The output rate that shows the fastest mode at `op` (RateForFastestMode, sampling.hpp, of
+// the linear model in body axes): SimulationOptions::rate where the caller gives none.
+SampleRate ResponseRateAt(const Aircraft& aircraft, const OperatingPoint& op);
 
 // ---------------------------------------------------------------------------------------
 // Closed loop.

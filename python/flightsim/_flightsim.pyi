@@ -76,7 +76,7 @@ def sweep(aircraft: Aircraft, altitudes: list[float], speeds: list[float], machs
 
 def respond(point: OperatingPoint, shape: str, input: str = "", amplitude: float = 0.0,
             width: float = 0.0, start: float = 0.0, history: str = "", history_path: str = "",
-            source: str = "inputs", duration: Optional[float] = None, rate: float = 10.0,
+            source: str = "inputs", duration: Optional[float] = None, rate: Optional[float] = None,
             rtol: float = 1e-8, atol: float = 1e-8, wind: Optional[list[float]] = None,
             nonlinear: bool = True, linear: bool = False) -> dict[str, Any]: ...
 def derivatives(point: OperatingPoint) -> dict[str, dict[str, float]]: ...

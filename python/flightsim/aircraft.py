@@ -225,7 +225,9 @@ class OperatingPoint:
         ``options``: ``model`` "nonlinear" (the default with a trim), "linear" (the default and
         the only run at a derivatives file's reference:
         the 12-state model linearized at the trim, body axes) or "compare" (both on one time
-        grid: the CSV's lin_* columns); ``rate`` (Hz, default 10), ``rtol``, ``atol`` (CVODE,
+        grid: the CSV's lin_* columns); ``rate`` (Hz; default: 20 samples in the
+        shortest time constant or period of the linearization, 10 to 1000 Hz, as the command
+        line), ``rtol``, ``atol`` (CVODE,
         default 1e-8), ``wind`` (a constant wind x, y, z in m/s, earth axes). The frame's
         ``attrs`` hold ``model``, CVODE's ``stats`` per run and the ``start`` state's trim.
         Raises :class:`flightsim.NoSolutionError` where a run leaves the model's validity
@@ -256,7 +258,7 @@ class OperatingPoint:
         CSV would have it (header line 1)."""
         return self._respond("history", duration, **history_inputs(inputs), **options)
 
-    def _respond(self, shape, duration, model=None, rate=10.0, rtol=1e-8, atol=1e-8,
+    def _respond(self, shape, duration, model=None, rate=None, rtol=1e-8, atol=1e-8,
                  wind=None, **inputs):
         if model is None:
             model = "nonlinear" if self.trimmed else "linear"

@@ -56,7 +56,7 @@ def respond(point, model, shape, duration, rate, rtol, atol, wind, **inputs):
     nonlinear, linear = _runs(model, point.trimmed, point.aircraft.name)
     native = _flightsim.respond(
         point._native, shape, duration=None if duration is None else float(duration),
-        rate=float(rate), rtol=float(rtol), atol=float(atol),
+        rate=None if rate is None else float(rate), rtol=float(rtol), atol=float(atol),
         wind=None if wind is None else [float(w) for w in wind], nonlinear=nonlinear,
         linear=linear, **inputs)
     frame = pd.DataFrame(native["columns"])

@@ -536,8 +536,8 @@ PYBIND11_MODULE(_flightsim, m) {
       [](const OperatingPoint& p, const std::string& shape, const std::string& input,
          double amplitude, double width, double start, const std::string& history,
          const std::string& history_path, const std::string& source, std::optional<double> duration,
-         double rate, double rtol, double atol, std::optional<std::array<double, 3>> wind,
-         bool nonlinear, bool linear) {
+         std::optional<double> rate, double rtol, double atol,
+         std::optional<std::array<double, 3>> wind, bool nonlinear, bool linear) {
         ResponseRuns runs = WithoutGil([&] {
           ResponseArguments a;
           if (!history_path.empty())
@@ -549,7 +549,8 @@ PYBIND11_MODULE(_flightsim, m) {
           // Unless given, the history's last time (sim), else 60 s, as the command line.
           const double last = shape == "history" ? a.inputs.rows().back().t : 0.0;
           a.options.duration = duration.value_or(last > 0.0 ? last : 60.0);
-          a.options.rate = rate;
+          // Unless given, the rate that shows the fastest mode, as the command line.
+          a.options.rate = rate ? *rate : ResponseRateAt(*p.aircraft, p.point).rate;
           a.options.integrator.rtol = rtol;
           a.options.integrator.atol = atol;
           if (wind) a.wind = Eigen::Vector3d((*wind)[0], (*wind)[1], (*wind)[2]);
@@ -561,7 +562,7 @@ PYBIND11_MODULE(_flightsim, m) {
       },
       "point"_a, "shape"_a, "input"_a = "", "amplitude"_a = 0.0, "width"_a = 0.0, "start"_a = 0.0,
       "history"_a = "", "history_path"_a = "", "source"_a = "inputs", "duration"_a = py::none(),
-      "rate"_a = 10.0, "rtol"_a = 1e-8, "atol"_a = 1e-8, "wind"_a = py::none(),
+      "rate"_a = py::none(), "rtol"_a = 1e-8, "atol"_a = 1e-8, "wind"_a = py::none(),
       "nonlinear"_a = true, "linear"_a = false);
   // For bench/python_overhead.py: the seconds `repeat` calls of TrimAircraft ("trim") or of
   // Analyse at its trim ("modes") take inside C++, the baseline of the Python call overhead:

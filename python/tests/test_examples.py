@@ -45,7 +45,7 @@ def test_trim_and_modes_prints_the_modes_of_modes_json(name):
 def test_step_compare_prints_the_largest_differences_of_the_cli_csv():
     lines = run_example("step_compare.py", 2)
     status, out, err = run_cli("step", B747, "--input", "elevator", "--amplitude", 2,
-                               "--duration", 120, "--rate", 10, "--compare", "--csv", "-")
+                               "--duration", 120, "--compare", "--csv", "-")
     assert status == 0, err
     rows = list(csv.DictReader(io.StringIO(out)))
     assert lines[0].startswith(f"{len(rows)} samples, 120 s, columns t, x, y, z, u ... lin_altitude")

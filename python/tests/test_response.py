@@ -19,9 +19,7 @@ LINEAR = ["lin_" + c for c in COLUMNS[1:17]]
 
 
 def cli_csv(*args):
-    # The module samples at 10 Hz unless told; the CLI without --rate follows the fastest mode.
-    rate = [] if "--rate" in args else ["--rate", "10"]
-    status, out, err = run_cli(*args, *rate, "--csv", "-")
+    status, out, err = run_cli(*args, "--csv", "-")
     assert status == 0, err
     rows = list(csv.reader(io.StringIO(out)))
     return rows[0], [[float(v) for v in row] for row in rows[1:]]
