@@ -6,18 +6,19 @@
 #include <initializer_list>
 
 #include "aircraft_daveml.hpp"
+#include "aircraft_tables.hpp"
 
 namespace flightsim::detail {
 namespace {
 
-// A block that takes its numbers from a DAVE-ML model refuses the keys that would give them
-// twice.
-void RefuseWithDaveml(const FileReader& reader, const MapReader& map,
-                      std::initializer_list<const char*> keys) {
+// A block that takes its numbers from a model (`daveml`, `tables`) refuses the keys that would
+// give them twice.
+void RefuseWith(const FileReader& reader, const MapReader& map, const char* model,
+                std::initializer_list<const char*> keys) {
   for (const char* key : keys)
     if (map.Has(key))
       reader.Fail(map.KeyLine(key), map.Child(key),
-                  "not allowed with " + map.Child("daveml") + " (the model gives it)");
+                  "not allowed with " + map.Child(model) + " (the model gives it)");
 }
 
 // The engines list of a propulsion block.
@@ -56,8 +57,8 @@ Propulsion ReadPropulsion(const FileReader& reader, const MapReader& root, Aircr
   const MapReader map = root.SubMap("propulsion");
   Propulsion prop;
   if (map.Has("daveml")) {
-    RefuseWithDaveml(reader, map,
-                     {"engines", "density_exponent", "speed_exponent", "reference_speed"});
+    RefuseWith(reader, map, "daveml",
+               {"engines", "density_exponent", "speed_exponent", "reference_speed"});
     prop.daveml = ReadDavemlPropulsion(reader, map, ac);
   } else {
     RefuseMappingWithoutDaveml(reader, map);
@@ -76,9 +77,14 @@ Aerodynamics ReadAerodynamics(const FileReader& reader, const MapReader& root,
                               const Eigen::Vector3d& cg_wrt_mrc, Aircraft& ac) {
   const MapReader map = root.SubMap("aerodynamics");
   Aerodynamics aero;
-  if (map.Has("daveml")) {
-    RefuseWithDaveml(
-        reader, map,
+  if (map.Has("tables")) {
+    RefuseWith(reader, map, "tables",
+               {"daveml", "inputs", "outputs", "reference_mach", "from_configuration", "lift",
+                "drag", "pitch", "side", "roll", "yaw"});
+    aero.tables = ReadAerodynamicTables(reader, map);
+  } else if (map.Has("daveml")) {
+    RefuseWith(
+        reader, map, "daveml",
         {"reference_mach", "from_configuration", "lift", "drag", "pitch", "side", "roll", "yaw"});
     aero.daveml = ReadDavemlAerodynamics(reader, map, cg_wrt_mrc, ac);
   } else {
@@ -133,18 +139,6 @@ ControlLimits ReadControls(const MapReader& root) {
   return limits;
 }
 
-// One of `choices` (a string key of the block), as its index.
-std::size_t ReadChoice(const FileReader& reader, const MapReader& map, const std::string& key,
-                       const std::vector<std::string>& choices, const std::string& what) {
-  const YamlNode& node = map.Required(key);
-  const std::string value = reader.ReadString(node, map.Child(key), map.KeyLine(key));
-  for (std::size_t i = 0; i < choices.size(); ++i) {
-    if (value == choices[i]) return i;
-  }
-  const int line = node.kind == YamlNode::Kind::kNull ? map.KeyLine(key) : node.line;
-  reader.Fail(line, map.Child(key), "must be one of " + what + ", got " + Printable(value));
-}
-
 FlyingQualities ReadFlyingQualities(const FileReader& reader, const MapReader& root) {
   const MapReader map = root.SubMap("flying_qualities");
   FlyingQualities fq;
@@ -175,6 +169,17 @@ StabilityDerivatives ReadStabilityDerivatives(const MapReader& root) {
 }
 
 }  // namespace
+
+std::size_t ReadChoice(const FileReader& reader, const MapReader& map, const std::string& key,
+                       const std::vector<std::string>& choices, const std::string& what) {
+  const YamlNode& node = map.Required(key);
+  const std::string value = reader.ReadString(node, map.Child(key), map.KeyLine(key));
+  for (std::size_t i = 0; i < choices.size(); ++i) {
+    if (value == choices[i]) return i;
+  }
+  const int line = node.kind == YamlNode::Kind::kNull ? map.KeyLine(key) : node.line;
+  reader.Fail(line, map.Child(key), "must be one of " + what + ", got " + Printable(value));
+}
 
 void ReadAerodynamicTerms(const MapReader& aerodynamics, Aerodynamics& out) {
   for (const char* block : {"lift", "drag", "pitch", "side", "roll", "yaw"}) {

@@ -22,6 +22,11 @@ Aircraft ReadAircraftBlocks(const FileReader& reader, const MapReader& root);
 // does not give keeps its value in `out`.
 void ReadAerodynamicTerms(const MapReader& aerodynamics, Aerodynamics& out);
 
+// One of `choices` (the string key `key` of the block, required), as its index; `what` lists
+// them for the message.
+std::size_t ReadChoice(const FileReader& reader, const MapReader& map, const std::string& key,
+                       const std::vector<std::string>& choices, const std::string& what);
+
 // Step 3. Throws InputError where a rule fails; returns the warnings.
 std::vector<std::string> ResolveAircraft(const FileReader& reader, const MapReader& root,
                                          Aircraft& aircraft);

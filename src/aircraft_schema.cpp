@@ -192,6 +192,8 @@ std::vector<BlockSchema> BuildSchema() {
                       "model input -> flight quantity or constant (see DAVE-ML references)"),
                 Other("outputs", KeyKind::kMap, "with `daveml`",
                       "model output -> `CX`, `CY`, `CZ`, `Cl`, `Cm`, `Cn` (all required)"),
+                Other("tables", KeyKind::kMap, "none",
+                      "coefficient tables instead of the build-up terms (see Tables)"),
                 Other("lift", KeyKind::kMap, "none", "below"),
                 Other("drag", KeyKind::kMap, "none", "below"),
                 Other("pitch", KeyKind::kMap, "none", "below"),
@@ -226,6 +228,47 @@ std::vector<BlockSchema> BuildSchema() {
       {"aerodynamics.yaw",
        {Coefficient("Cnb", &A::Cnb), Coefficient("Cnp", &A::Cnp), Coefficient("Cnr", &A::Cnr),
         Coefficient("Cnda", &A::Cnda), Coefficient("Cndr", &A::Cndr)}});
+  s.push_back(
+      {"aerodynamics.tables",
+       {Other("axes", KeyKind::kChoice, "required",
+              "`body`: CX CY CZ Cl Cm Cn, body-axis rates; `stability`: CL CD CY Cl Cm Cn in the "
+              "stability axes of alpha, stability-axis rates"),
+        Other("cg_from_mrc", KeyKind::kVector3, "[0, 0, 0]",
+              "`[x, y, z]` the centre of mass from the moment reference centre, body axes",
+              {kBodyPosition}, "m"),
+        Other("CX", KeyKind::kList, "with `axes: body`", "tables summed (below)"),
+        Other("CZ", KeyKind::kList, "with `axes: body`", "tables summed"),
+        Other("CL", KeyKind::kList, "with `axes: stability`", "tables summed"),
+        Other("CD", KeyKind::kList, "with `axes: stability`", "tables summed"),
+        Other("CY", KeyKind::kList, "required", "tables summed"),
+        Other("Cl", KeyKind::kList, "required", "tables summed"),
+        Other("Cm", KeyKind::kList, "required", "tables summed"),
+        Other("Cn", KeyKind::kList, "required", "tables summed")}});
+  s.push_back(
+      {"aerodynamics.tables.*[]",
+       {Other("breakpoints", KeyKind::kMap, "required",
+              "1 to 4 independent variables (below) -> their breakpoints"),
+        Other("values", KeyKind::kList, "required",
+              "one per grid point, the last variable changing fastest", {kCoefficient}),
+        Other("extrapolate", KeyKind::kChoice, "`hold`",
+              "beyond the breakpoints: `hold` the end value, `linear` extend the end cell, "
+              "`refuse` (stops trim and simulation)"),
+        Other("times", KeyKind::kChoice, "none",
+              "`p_hat`, `q_hat`, `r_hat` or `alphadot_hat`: the table is a derivative, times that "
+              "rate")}});
+  {
+    const char* const kBreakpoints = "strictly increasing, at least 2";
+    s.push_back({"aerodynamics.tables.*[].breakpoints",
+                 {Other("alpha", KeyKind::kList, "none", kBreakpoints, {}, "rad"),
+                  Other("beta", KeyKind::kList, "none", kBreakpoints, {}, "rad"),
+                  Other("mach", KeyKind::kList, "none", kBreakpoints),
+                  Other("elevator", KeyKind::kList, "none", kBreakpoints, {}, "rad"),
+                  Other("aileron", KeyKind::kList, "none", kBreakpoints, {}, "rad"),
+                  Other("rudder", KeyKind::kList, "none", kBreakpoints, {}, "rad"),
+                  Other("p_hat", KeyKind::kList, "none", "p b/2V; strictly increasing"),
+                  Other("q_hat", KeyKind::kList, "none", "q c/2V; strictly increasing"),
+                  Other("r_hat", KeyKind::kList, "none", "r b/2V; strictly increasing")}});
+  }
   s.push_back(
       {"stability_derivatives",
        {Other("condition", KeyKind::kMap, "required", "the reference condition, below"),

@@ -7,6 +7,7 @@
 #include "flightsim/daveml_aircraft.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/format.hpp"
+#include "flightsim/tables_aerodynamics.hpp"
 
 namespace flightsim {
 
@@ -92,6 +93,12 @@ Aircraft AircraftAtLoading(const Aircraft& aircraft, const Loading& loading) {
     auto moved = std::make_shared<DavemlAerodynamics>(*ac.aerodynamics->daveml);
     moved->cg_wrt_mrc.x() -= x;
     ac.aerodynamics->daveml = std::move(moved);
+  }
+  if (ac.aerodynamics->tables) {
+    // The same for tables about a moment reference centre.
+    auto moved = std::make_shared<TablesAerodynamics>(*ac.aerodynamics->tables);
+    moved->cg_wrt_mrc.x() -= x;
+    ac.aerodynamics->tables = std::move(moved);
   }
   for (Engine& e : ac.propulsion.engines) e.position.x() += x;
 

@@ -17,6 +17,7 @@
 #include "flightsim/errors.hpp"
 #include "flightsim/loading.hpp"
 #include "flightsim/trim.hpp"
+#include "jacobian_check.hpp"
 #include "trim_residual.hpp"
 
 namespace flightsim {
@@ -156,27 +157,7 @@ TEST(F16, JetJacobianMatchesCentralDifferences) {
   x[kZ] = -3200.0;
   ControlVector<double> u;
   u << -3.7 * kDegToRad, 1.9 * kDegToRad, -2.3 * kDegToRad, 0.37;
-  constexpr int N = kNumStates + kNumControls;
-  using Jet = ceres::Jet<double, N>;
-  StateVector<Jet> xj;
-  ControlVector<Jet> uj;
-  for (int i = 0; i < kNumStates; ++i) xj[i] = Jet(x[i], i);
-  for (int i = 0; i < kNumControls; ++i) uj[i] = Jet(u[i], kNumStates + i);
-  const StateVector<Jet> fj = StateDerivative(ac, xj, uj, env);
-  for (int j = 0; j < N; ++j) {
-    StateVector<double> xp = x, xm = x;
-    ControlVector<double> up = u, um = u;
-    double& vp = j < kNumStates ? xp[j] : up[j - kNumStates];
-    double& vm = j < kNumStates ? xm[j] : um[j - kNumStates];
-    const double h = 1e-6 * std::max(1.0, std::abs(vp));
-    vp += h;
-    vm -= h;
-    const StateVector<double> d =
-        (StateDerivative(ac, xp, up, env) - StateDerivative(ac, xm, um, env)) / (2 * h);
-    for (int i = 0; i < kNumStates; ++i)
-      EXPECT_NEAR(fj[i].v[j], d[i], 1e-6 * std::max(1.0, std::abs(d[i])))
-          << "d x_dot[" << i << "] / d z[" << j << "]";
-  }
+  testing::ExpectJetJacobianMatchesCentralDifferences(ac, x, u, env);
 }
 
 // An aircraft file next to the F-16's model files (its DAVE-ML paths resolve against data/).

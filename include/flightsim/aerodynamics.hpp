@@ -28,7 +28,7 @@ struct AeroInputs {
 template <typename T>
 struct AeroCoefficients {
   T CL, CD, CY, Cl, Cm, Cn;
-  double CL_alphadot_hat;
+  T CL_alphadot_hat;
 };
 
 // The linear build-up of the aircraft file (interface "Aircraft file").
@@ -47,7 +47,7 @@ AeroCoefficients<T> LinearAeroCoefficients(const Aerodynamics& a, const AeroInpu
   c.CY = a.CYb * in.beta + a.CYp * in.p_hat + a.CYr * in.r_hat + a.CYda * da + a.CYdr * dr;
   c.Cl = a.Clb * in.beta + a.Clp * in.p_hat + a.Clr * in.r_hat + a.Clda * da + a.Cldr * dr;
   c.Cn = a.Cnb * in.beta + a.Cnp * in.p_hat + a.Cnr * in.r_hat + a.Cnda * da + a.Cndr * dr;
-  c.CL_alphadot_hat = a.CLadot;
+  c.CL_alphadot_hat = T(a.CLadot);
   return c;
 }
 

@@ -14,6 +14,7 @@ namespace flightsim {
 
 struct DavemlAerodynamics;  // daveml_aircraft.hpp
 struct DavemlPropulsion;
+struct TablesAerodynamics;  // tables_aerodynamics.hpp
 
 // Inertia tensor in body axes, notes eq. (2.6): I_B = [[Ixx, 0, -Ixz], [0, Iyy, 0], [-Ixz, 0,
 // Izz]].
@@ -70,6 +71,8 @@ struct Aerodynamics {
   // `aerodynamics.daveml`: every coefficient is this model's (then the terms above are 0;
   // AeroCoefficientsAt in dynamics.hpp is the one place that chooses).
   std::shared_ptr<const DavemlAerodynamics> daveml;
+  // `aerodynamics.tables`: every coefficient is these tables' (then the terms above are 0).
+  std::shared_ptr<const TablesAerodynamics> tables;
 };
 
 struct ControlLimit {

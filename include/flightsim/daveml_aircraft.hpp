@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "flightsim/aero_axes.hpp"
 #include "flightsim/aerodynamics.hpp"
 #include "flightsim/air_data.hpp"
 #include "flightsim/daveml_program.hpp"
@@ -125,30 +126,16 @@ FlightQuantities<T> FlightQuantitiesAt(const AirData<T>& air, const T& altitude,
 template <typename T>
 AeroCoefficients<T> DavemlAeroCoefficients(const DavemlAerodynamics& a, const Geometry& geo,
                                            const FlightQuantities<T>& q) {
-  using std::cos;
-  using std::sin;
   InlineWorkspace<T> w;
   RunBoundModel(a.bound, q, w);
   using D = DavemlAerodynamics;
   const T CX = BoundOutput(w, a.outputs[D::kCX]), CY = BoundOutput(w, a.outputs[D::kCY]),
           CZ = BoundOutput(w, a.outputs[D::kCZ]);
-  // Moments about the CG: M_cg = M_mrc + r x F with r = -cg_wrt_mrc (the MRC seen from the CG).
-  const Eigen::Vector3d r = -a.cg_wrt_mrc;
-  const T Cl = BoundOutput(w, a.outputs[D::kCl]) + (r.y() * CZ - r.z() * CY) / geo.b;
-  const T Cm = BoundOutput(w, a.outputs[D::kCm]) + (r.z() * CX - r.x() * CZ) / geo.c;
-  const T Cn = BoundOutput(w, a.outputs[D::kCn]) + (r.x() * CY - r.y() * CX) / geo.b;
-  // Body to the stability axes of alpha (the inverse of AeroLoadsInBodyAxes, dynamics.hpp).
-  const T& alpha = q[static_cast<int>(FlightQuantity::kAlpha)];
-  const T ca = cos(alpha), sa = sin(alpha);
-  AeroCoefficients<T> c;
-  c.CL = CX * sa - CZ * ca;
-  c.CD = -CX * ca - CZ * sa;
-  c.CY = CY;
-  c.Cl = Cl * ca + Cn * sa;
-  c.Cm = Cm;
-  c.Cn = -Cl * sa + Cn * ca;
-  c.CL_alphadot_hat = 0.0;
-  return c;
+  const std::array<T, 3> dM = MomentTransferToCg(a.cg_wrt_mrc, geo, CX, CY, CZ);
+  return StabilityFromBodyCoefficients(q[static_cast<int>(FlightQuantity::kAlpha)], CX, CY, CZ,
+                                       BoundOutput(w, a.outputs[D::kCl]) + dM[0],
+                                       BoundOutput(w, a.outputs[D::kCm]) + dM[1],
+                                       BoundOutput(w, a.outputs[D::kCn]) + dM[2]);
 }
 
 // Thrust force and moment about the CG; `thrust` is the force's x component.

@@ -11,6 +11,7 @@
 #include "flightsim/environment.hpp"
 #include "flightsim/propulsion.hpp"
 #include "flightsim/rotations.hpp"
+#include "flightsim/tables_aerodynamics.hpp"
 #include "flightsim/types.hpp"
 
 namespace flightsim {
@@ -70,16 +71,19 @@ AeroLoads<T> AeroLoadsInBodyAxes(const Geometry& geo, const T& qS, const T& alph
 }
 
 // The aerodynamic coefficients from whichever model the aircraft's `aerodynamics` holds: the one
-// place the dynamics choose between the linear build-up and a DAVE-ML model (the facade's
-// variant, src/analysis_model.hpp, treats both as one nonlinear, trimmable kind).
+// place the dynamics choose between the linear build-up, the file's tables and a DAVE-ML model
+// (the facade's variant, src/analysis_model.hpp, treats all as one nonlinear, trimmable kind).
 // `*alphadot_matters` says whether the coefficients depend on alphadot_hat (the build-up's
-// CLadot, Cmadot; a DAVE-ML model has no alphadot input), so the dynamics evaluate once.
+// CLadot, Cmadot; tables with alphadot terms; a DAVE-ML model has no alphadot input), so the
+// dynamics evaluate once where they do not.
 template <typename T>
 AeroCoefficients<T> AeroCoefficientsAt(const Aircraft& ac, const AirData<T>& air, const T& altitude,
                                        const Vector3<T>& w_B, const AeroInputs<T>& in,
                                        bool* alphadot_matters = nullptr) {
   const Aerodynamics& a = *ac.aerodynamics;
-  if (alphadot_matters != nullptr) *alphadot_matters = !a.daveml;
+  if (alphadot_matters != nullptr)
+    *alphadot_matters = a.tables ? a.tables->has_alphadot : !a.daveml;
+  if (a.tables) return TablesAeroCoefficients(*a.tables, ac.geometry, air, w_B, in);
   if (a.daveml)
     return DavemlAeroCoefficients(*a.daveml, ac.geometry,
                                   FlightQuantitiesAt(air, altitude, w_B, in.controls));
