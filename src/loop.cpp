@@ -45,6 +45,10 @@ Compensator MakeCompensator(const LoopDesign& d) {
   if (!std::isfinite(d.sensor_gain) || d.sensor_gain == 0 || std::abs(d.sensor_gain) > kMaxLoopGain)
     throw InputError("LoopDesign::sensor_gain: must be a nonzero number within +-" +
                      FormatNumber(kMaxLoopGain) + ", got " + FormatNumber(d.sensor_gain));
+  if (d.proportional_on == LoopAction::kMeasurement && d.ki == 0)
+    throw InputError(
+        "LoopDesign::proportional_on: the measurement needs ki != 0 (with kp on the measurement "
+        "the reference enters only through the integral)");
   if (d.sign != -1 && d.sign != 1)
     throw InputError("LoopDesign::sign: must be -1 (negative feedback) or +1, got " +
                      std::to_string(d.sign));
@@ -76,10 +80,13 @@ Compensator MakeCompensator(const LoopDesign& d) {
   const Row m = y;  // the closed loop adds the noise n to y where it feeds the compensator
   const Row z_s = d.sensor_gain * (is >= 0 ? state(is) : m);
   const Row z = iw >= 0 ? Row(z_s - state(iw)) : z_s;
-  const Row e = r + static_cast<double>(d.sign) * z;  // eq. 7.4
-  Row command = d.kp * e;                             // eq. 7.8, derivative filtered
+  const Row e = r + static_cast<double>(d.sign) * z;           // eq. 7.4
+  const Row on_measurement = static_cast<double>(d.sign) * z;  // e with r = 0
+  const Row e_p = d.proportional_on == LoopAction::kMeasurement ? on_measurement : e;
+  const Row e_d = d.derivative_on == LoopAction::kMeasurement ? on_measurement : e;
+  Row command = d.kp * e_p;  // eq. 7.8, derivative filtered
   if (ii >= 0) command += d.ki * state(ii);
-  if (id >= 0) command += d.kd / d.derivative_filter * (e - state(id));
+  if (id >= 0) command += d.kd / d.derivative_filter * (e_d - state(id));
   const Row c = ia >= 0 ? state(ia) : command;
 
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n + 2);  // [A, B] of the compensator
@@ -87,7 +94,7 @@ Compensator MakeCompensator(const LoopDesign& d) {
   if (is >= 0) M.row(is) = (m - state(is)) / d.sensor_lag;
   if (iw >= 0) M.row(iw) = (z_s - state(iw)) / d.washout;
   if (ii >= 0) M.row(ii) = e;
-  if (id >= 0) M.row(id) = (e - state(id)) / d.derivative_filter;
+  if (id >= 0) M.row(id) = (e_d - state(id)) / d.derivative_filter;
   k.A = M.leftCols(n);
   k.B = M.rightCols(2);
   k.C = c.head(n);
@@ -156,7 +163,7 @@ LoopPlant MakeLoopPlant(const LinearizedAircraft& model, const std::string& inpu
 ClosedLoop MakeClosedLoop(const LoopPlant& plant, const Compensator& k) {
   const StateSpace& f = plant.block;
   const int np = static_cast<int>(f.A.rows()), nk = static_cast<int>(k.A.rows());
-  const int n = np + nk, N = n + 3;  // rows over [x, x_k, r, n, g]
+  const int n = np + nk, N = n + kLoopInputs;  // rows over [x, x_k, r, n, g, d]
   const double d_y = k.D(0), d_r = k.D(1);
   const double q = 1.0 - f.D * d_y;
   if (std::abs(q) < 1e-12)
@@ -169,30 +176,32 @@ ClosedLoop MakeClosedLoop(const LoopPlant& plant, const Compensator& k) {
     v(i) = 1.0;
     return v;
   };
-  const Row r = unit(n), noise = unit(n + 1), g = unit(n + 2);
-  // c = C_k x_k + d_y (y + n) + d_r r and y = C x + D c + D_g g, solved for y.
+  const Row r = unit(n + kReferenceInput), noise = unit(n + kNoiseInput);
+  const Row g = unit(n + kGustInput), dist = unit(n + kInputDisturbance);
+  // c = C_k x_k + d_y (y + n) + d_r r and y = C x + D (c + d) + D_g g, solved for y.
   Row c_without_y = Row::Zero(N);
   c_without_y.segment(np, nk) = k.C;
   c_without_y += d_y * noise + d_r * r;
   Row y = Row::Zero(N);
   y.head(np) = f.C;
-  y += f.D * c_without_y + plant.gust_D * g;
+  y += f.D * (c_without_y + dist) + plant.gust_D * g;
   y /= q;
   const Row c = c_without_y + d_y * y;
   const Row measured = y + noise;  // eq. 7.4: the sensor sees y + n
 
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, N);
   M.topLeftCorner(np, np) = f.A;
-  M.topRows(np) += f.B * c + plant.gust_B * g;  // eq. 7.1
+  M.topRows(np) += f.B * (c + dist) + plant.gust_B * g;  // eq. 7.1
   M.block(np, np, nk, nk) = k.A;
   M.bottomRows(nk) += k.B.col(0) * measured + k.B.col(1) * r;
   ClosedLoop loop;
   loop.A = M.leftCols(n);
-  loop.B = M.rightCols(3);
+  loop.B = M.rightCols(kLoopInputs);
   loop.C_y = y.head(n);
-  loop.D_y = y.tail(3);
+  loop.D_y = y.tail(kLoopInputs);
   loop.C_c = c.head(n);
-  loop.D_c = c.tail(3);
+  loop.D_c = c.tail(kLoopInputs);
+  loop.plant_states = np;
   loop.states = f.states;
   if (static_cast<int>(loop.states.size()) != np) loop.states.assign(np, "plant");
   loop.states.insert(loop.states.end(), k.states.begin(), k.states.end());
@@ -200,7 +209,7 @@ ClosedLoop MakeClosedLoop(const LoopPlant& plant, const Compensator& k) {
 }
 
 StateSpace ClosedLoopBlock(const ClosedLoop& loop, LoopInput input, bool control_output) {
-  static const char* kInputs[3] = {"r", "n", "g"};
+  static const char* kInputs[kLoopInputs] = {"r", "n", "g", "d"};
   StateSpace ss;
   ss.A = loop.A;
   ss.B = loop.B.col(input);
@@ -367,18 +376,27 @@ LoopAnalysis AnalyzeLoop(const LoopPlant& plant, const LoopDesign& design) {
   a.open_loop_hessenberg = MakeHessenbergRealization(a.open_loop);
   a.margins = ComputeMargins(a.open_loop_hessenberg, a.open_loop_tf);
   a.nyquist = NyquistCriterion(a.open_loop_hessenberg, a.open_loop_tf);
+  a.closed_loop_poles = PolesOf(a.closed_loop.A);
+  a.closed_loop_modes = ClosedLoopModeNamesAt(plant, a.compensator, 1.0, a.closed_loop_poles);
+  a.stable = AllPolesStable(a.closed_loop_poles);
+  return a;
+}
+
+std::vector<Complex> PolesOf(const Eigen::MatrixXd& A) {
   StateSpace A_only;
-  A_only.A = a.closed_loop.A;
-  A_only.B = Eigen::VectorXd::Zero(A_only.A.rows());
-  A_only.C = Eigen::RowVectorXd::Zero(A_only.A.rows());
-  a.closed_loop_poles = ComputeTransferFunction(A_only).poles;  // eigenvalues of A, sorted
+  A_only.A = A;
+  A_only.B = Eigen::VectorXd::Zero(A.rows());
+  A_only.C = Eigen::RowVectorXd::Zero(A.rows());
+  return ComputeTransferFunction(A_only).poles;  // eigenvalues of A, sorted
+}
+
+bool AllPolesStable(const std::vector<Complex>& poles) {
   // Asymptotic stability: every pole left of the axis by more than rounding of the spectrum
   // (an uncontrolled integrator at 0 computes as +-1e-14 and is not stable).
   double scale = 1.0;
-  for (const Complex& p : a.closed_loop_poles) scale = std::max(scale, std::abs(p));
-  a.stable = std::all_of(a.closed_loop_poles.begin(), a.closed_loop_poles.end(),
-                         [&](Complex p) { return p.real() < -1e-10 * scale; });
-  return a;
+  for (const Complex& p : poles) scale = std::max(scale, std::abs(p));
+  return std::all_of(poles.begin(), poles.end(),
+                     [&](Complex p) { return p.real() < -1e-10 * scale; });
 }
 
 ClosedLoopStep ReferenceStep(const LoopAnalysis& a, double amplitude,

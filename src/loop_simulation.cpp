@@ -55,9 +55,13 @@ struct ClosedLoopOde {
     Values v;
     v.y = MeasuredSignal(xa, trim.x, measure);
     v.command = k.command_C.dot(xk) + k.command_D(0) * v.y + k.command_D(1) * reference;
+    // Within the limits the command is applied as it is: (u_trim + c) - u_trim is not c in
+    // floating point, and a rounding difference must not read as saturation.
     const ControlLimit& limit = aircraft.controls[control];
-    v.applied_command =
-        std::clamp(trim.u[control] + v.command, limit.min, limit.max) - trim.u[control];
+    const double applied = trim.u[control] + v.command;
+    v.applied_command = applied < limit.min   ? limit.min - trim.u[control]
+                        : applied > limit.max ? limit.max - trim.u[control]
+                                              : v.command;
     return v;
   }
 

@@ -253,6 +253,21 @@ AircraftModes Modes(const LinearizedAircraft& linear) {
           LateralModes(linear.lateral, linear.reference)};
 }
 
+void NameModes(Block block, std::vector<Mode>& modes) {
+  const char* pivot = block == Block::kLongitudinal ? "theta" : "phi";
+  for (Mode& m : modes) {
+    const auto it =
+        std::find_if(m.eigenvector.begin(), m.eigenvector.end(),
+                     [&](const EigenvectorComponent& c) { return std::string(c.state) == pivot; });
+    if (it != m.eigenvector.end())
+      Normalize(m.eigenvector, static_cast<int>(it - m.eigenvector.begin()));
+  }
+  if (block == Block::kLongitudinal)
+    NameLongitudinal(modes);
+  else
+    NameLateral(modes);
+}
+
 const Mode* FindMode(const BlockModes& modes, const std::string& name) {
   for (const Mode& m : modes.modes)
     if (m.name == name) return &m;

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <memory>
 
 #include "cli.hpp"
@@ -15,9 +16,12 @@
 #include "flightsim/analysis.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/loop_simulation.hpp"
+#include "flightsim/root_locus.hpp"
+#include "loop_locus.hpp"
 #include "output_file.hpp"
 #include "plot.hpp"
 #include "plot_charts.hpp"
+#include "range.hpp"
 #include "response.hpp"
 
 namespace flightsim::cli {
@@ -30,9 +34,12 @@ struct Options {
   std::vector<double> pid;
   LoopDesign design;
   double reference = 1.0;
+  std::string disturbance;  // gust, noise or input: the regulator view
+  double disturbance_amplitude = 1.0;
   double wmin = 1e-3, wmax = 1e2;
   int points = 200;
   std::string csv, plot;
+  std::string locus;  // KMIN:KMAX[:N]
   bool nonlinear = false;
   double duration = 30, rate = 20;
 };
@@ -78,6 +85,10 @@ Unit UnitOf(const Measure& m) {
   return {1.0 / kDegToRad, IsRate(s) ? "deg/s" : "deg"};
 }
 
+std::string ActionName(LoopAction a) {
+  return a == LoopAction::kMeasurement ? "measurement" : "error";
+}
+
 std::string Opt(std::optional<double> v, const char* fmt_spec, const char* unit) {
   return v ? fmt::format(fmt::runtime(fmt_spec), *v) + unit : "none";
 }
@@ -102,13 +113,78 @@ std::string NyquistCsv(const LoopFrequencyData& d) {
   return s;
 }
 
+// The regulator view (--disturbance): the closed loop's and the open plant's responses to one
+// disturbance step, with no reference.
+struct Regulator {
+  std::string kind;  // gust, noise, input
+  LoopInput input = kGustInput;
+  double amplitude = 1;  // as given: m/s, the measured signal's unit, deg (throttle: 0..1)
+  std::string unit;
+  DisturbanceResponse closed;
+  std::optional<DisturbanceResponse> open;  // the plant alone (gust, input)
+};
+
+Regulator MakeRegulator(const Options& o, const LoopAnalysis& a, const LoopPlant& plant,
+                        const Unit& unit) {
+  Regulator g;
+  g.kind = o.disturbance;
+  g.amplitude = o.disturbance_amplitude;
+  double si = g.amplitude;
+  if (g.kind == "gust") {
+    g.input = kGustInput;
+    g.unit = "m/s";
+  } else if (g.kind == "noise") {
+    g.input = kNoiseInput;
+    g.unit = unit.name;
+    si = g.amplitude / unit.scale;
+  } else {
+    g.input = kInputDisturbance;
+    const bool throttle = o.input == "throttle";
+    g.unit = throttle ? "(0..1)" : "deg";
+    si = throttle ? g.amplitude : g.amplitude * kDegToRad;
+  }
+  if (g.kind == "gust" && plant.gust_B.isZero() && plant.gust_D == 0.0)
+    throw InputError("--disturbance gust: the plant " + plant.block.output + " -> " + o.input +
+                     " has no " + (plant.gust.empty() ? "gust" : plant.gust) +
+                     " input (no w or v state)");
+  g.closed = DisturbanceStep(a, g.input, si);
+  if (g.input != kNoiseInput) g.open = OpenLoopDisturbanceStep(plant, g.input, si);
+  return g;
+}
+
+std::string RegulatorText(const RegulatorFigures& f, const std::string& signal, const Unit& unit) {
+  return fmt::format(
+      "peak {} {:.4f} {} at {:.3f} s, within 5% of the peak from {}, residual {:.4f} {}", signal,
+      f.peak * unit.scale, unit.name, f.peak_time, Opt(f.recovery_time, "{:.2f}", " s"),
+      f.residual * unit.scale, unit.name);
+}
+
+void RegulatorJson(JsonWriter& json, const std::optional<RegulatorFigures>& f) {
+  json.Field("peak", f ? std::optional<double>(f->peak) : std::nullopt);
+  json.Field("peak_time", f ? std::optional<double>(f->peak_time) : std::nullopt);
+  json.Field("recovery_time", f ? f->recovery_time : std::nullopt);
+  json.Field("residual", f ? std::optional<double>(f->residual) : std::nullopt);
+}
+
 PlotSeries Segment(const std::string& label, double x0, double y0, double x1, double y1,
                    bool dashed = true) {
   return {label, {x0, x1}, {y0, y1}, dashed};
 }
 
+// y(t) of a linear response in the display unit, at most ~2000 points drawn.
+PlotSeries TimeSeries(const std::string& label, const TimeResponse& r, const Unit& unit,
+                      bool dashed = false) {
+  PlotSeries y{label, {}, {}, dashed};
+  const std::size_t stride = r.t.size() / 2000 + 1;
+  for (std::size_t k = 0; k < r.t.size(); k += stride) {
+    y.x.push_back(r.t[k]);
+    y.y.push_back(r.y[k] * unit.scale);
+  }
+  return y;
+}
+
 Plot FrequencyPlot(const std::string& title, const LoopFrequencyData& d, const StabilityMargins& m,
-                   const ClosedLoopStep& step, const Unit& unit) {
+                   const PlotPanel& time) {
   Plot plot;
   plot.title = title;
   plot.columns = 2;  // 2 x 2: the Nichols chart and the Nyquist diagram wide enough to read
@@ -135,24 +211,35 @@ Plot FrequencyPlot(const std::string& title, const LoopFrequencyData& d, const S
       "Nyquist diagram of L(iω), ω > 0, around −1", "Re L(iω)", "Im L(iω)", false, {}};
   nyquist.series.push_back({"L(iω)", d.re, d.im, false});
   FrameNyquist(nyquist);
-  PlotPanel time{"closed-loop step of the reference, linear: y (" + unit.name + ")",
-                 "t (s)",
-                 "y (" + unit.name + ")",
-                 false,
-                 {}};
-  PlotSeries y{"y", {}, {}, false};
-  const std::size_t stride = step.response.t.size() / 2000 + 1;  // at most ~2000 points drawn
-  for (std::size_t k = 0; k < step.response.t.size(); k += stride) {
-    y.x.push_back(step.response.t[k]);
-    y.y.push_back(step.response.y[k] * unit.scale);
-  }
-  time.series.push_back(y);
   plot.panels = {nichols, nyquist, full, time};
   return plot;
 }
 
+// The time panel of the picture: the step of the reference, or the regulator's response with
+// the open plant's beside it.
+PlotPanel TimePanel(const ClosedLoopStep* step, const Regulator* regulator, const Unit& unit) {
+  const std::string y = "y (" + unit.name + ")";
+  if (!regulator) {
+    PlotPanel time{"closed-loop step of the reference, linear: " + y, "t (s)", y, false, {}};
+    time.series.push_back(TimeSeries("y", step->response, unit));
+    return time;
+  }
+  PlotPanel time{"response to a " + regulator->kind + " step, linear: " + y, "t (s)", y, false, {}};
+  time.series.push_back(TimeSeries("closed loop", regulator->closed.response, unit));
+  if (regulator->open) {
+    // The open plant drawn over the closed loop's time span only.
+    TimeResponse open = regulator->open->response;
+    const double end = regulator->closed.response.t.back();
+    std::size_t n = 0;
+    while (n < open.t.size() && open.t[n] <= end) ++n;
+    open.t.resize(n), open.y.resize(n);
+    time.series.push_back(TimeSeries("open loop (the plant alone)", open, unit, true));
+  }
+  return time;
+}
+
 void WriteJson(const Options& o, const LoopAnalysis& a, const LoopPlant& plant,
-               const ClosedLoopStep& step, const Unit& unit) {
+               const ClosedLoopStep* step, const Regulator* regulator, const Unit& unit) {
   JsonWriter json;
   json.BeginObject().Field("input", o.input).Field("output", plant.block.output);
   json.Key("pid").BeginObject();
@@ -188,20 +275,35 @@ void WriteJson(const Options& o, const LoopAnalysis& a, const LoopPlant& plant,
     json.BeginObject().Field("re", p.real()).Field("im", p.imag()).EndObject();
   json.EndArray().EndObject();
   json.Key("closed_loop").BeginObject().Key("poles").BeginArray();
-  for (const std::complex<double>& p : a.closed_loop_poles)
-    json.BeginObject().Field("re", p.real()).Field("im", p.imag()).EndObject();
+  for (std::size_t i = 0; i < a.closed_loop_poles.size(); ++i)
+    json.BeginObject()
+        .Field("re", a.closed_loop_poles[i].real())
+        .Field("im", a.closed_loop_poles[i].imag())
+        .Field("mode", a.closed_loop_modes[i])
+        .EndObject();
   json.EndArray().Field("stable", a.stable);
   json.Field("nyquist_unstable_poles", a.nyquist.closed_loop_unstable);
   json.Key("states").BeginArray();
   for (const std::string& s : a.closed_loop.states) json.Value(s);
   json.EndArray();
-  json.Key("step").BeginObject().Field("reference", o.reference / unit.scale);
-  const std::optional<StepFigures>& f = step.figures;
-  json.Field("final_value", f ? std::optional<double>(f->final_value) : std::nullopt);
-  json.Field("rise_time", f ? f->rise_time : std::nullopt);
-  json.Field("overshoot_percent", f ? f->overshoot_percent : std::nullopt);
-  json.Field("settling_time", f ? f->settling_time : std::nullopt);
-  json.EndObject().EndObject();
+  if (step) {
+    json.Key("step").BeginObject().Field("reference", o.reference / unit.scale);
+    const std::optional<StepFigures>& f = step->figures;
+    json.Field("final_value", f ? std::optional<double>(f->final_value) : std::nullopt);
+    json.Field("rise_time", f ? f->rise_time : std::nullopt);
+    json.Field("overshoot_percent", f ? f->overshoot_percent : std::nullopt);
+    json.Field("settling_time", f ? f->settling_time : std::nullopt);
+    json.EndObject();
+  }
+  if (regulator) {
+    json.Key("disturbance").BeginObject().Field("kind", regulator->kind);
+    json.Field("amplitude", regulator->amplitude).Field("unit", regulator->unit);
+    RegulatorJson(json, regulator->closed.figures);
+    json.Key("open_loop").BeginObject();
+    RegulatorJson(json, regulator->open ? regulator->open->figures : std::nullopt);
+    json.EndObject().EndObject();
+  }
+  json.EndObject();
   json.Key("design").BeginObject();
   json.Field("sign", o.design.sign)
       .Field("derivative_filter", o.design.derivative_filter)
@@ -209,6 +311,8 @@ void WriteJson(const Options& o, const LoopAnalysis& a, const LoopPlant& plant,
       .Field("sensor_lag", o.design.sensor_lag)
       .Field("washout", o.design.washout)
       .Field("actuator_lag", o.design.actuator_lag)
+      .Field("proportional_on", ActionName(o.design.proportional_on))
+      .Field("derivative_on", ActionName(o.design.derivative_on))
       .Field("gust", plant.gust.empty() ? std::string("none") : plant.gust)
       .EndObject();
   json.EndObject();
@@ -216,7 +320,7 @@ void WriteJson(const Options& o, const LoopAnalysis& a, const LoopPlant& plant,
 }
 
 void WriteTable(const Options& o, const Case& c, const LoopAnalysis& a, const LoopPlant& plant,
-                const ClosedLoopStep& step, const Unit& unit) {
+                const ClosedLoopStep* step, const Regulator* regulator, const Unit& unit) {
   std::string s = c.aircraft.name + "\n";
   s += fmt::format(
       "loop       {} -> {}, {} feedback, J(s) = KI/s + KP + KD s/(tau_d s + 1): KP {:g}, KI {:g}, "
@@ -227,6 +331,10 @@ void WriteTable(const Options& o, const Case& c, const LoopAnalysis& a, const Lo
       "           sensor {:g}/({:g} s + 1), washout {:g} s, actuator lag {:g} s "
       "(0: none)\n",
       o.design.sensor_gain, o.design.sensor_lag, o.design.washout, o.design.actuator_lag);
+  if (o.design.derivative_on != LoopAction::kError ||
+      o.design.proportional_on != LoopAction::kError)
+    s += fmt::format("           KP on the {}, KD on the {} (the measurement: -z, e with r = 0)\n",
+                     ActionName(o.design.proportional_on), ActionName(o.design.derivative_on));
   const StabilityMargins& m = a.margins;
   s += "open loop  L(s) = J A F H W\n";
   s += "  gain margin    " +
@@ -253,11 +361,32 @@ void WriteTable(const Options& o, const Case& c, const LoopAnalysis& a, const Lo
       a.nyquist.open_loop_unstable, a.nyquist.encirclements, a.nyquist.closed_loop_unstable);
   s += fmt::format("closed loop  {} ({} poles)\n", a.stable ? "STABLE" : "UNSTABLE",
                    a.closed_loop_poles.size());
-  for (const std::complex<double>& p : a.closed_loop_poles)
-    if (p.imag() >= 0) s += "  " + Pole(p) + "\n";
+  for (std::size_t i = 0; i < a.closed_loop_poles.size(); ++i)
+    if (a.closed_loop_poles[i].imag() >= 0)
+      s += fmt::format("  {:<24}", a.closed_loop_modes[i]) + Pole(a.closed_loop_poles[i]) + "\n";
+  if (regulator) {
+    const Regulator& g = *regulator;
+    s += fmt::format("disturbance  {} {:g} {} step, no reference (linear)\n",
+                     g.kind == "gust"    ? "gust " + plant.gust
+                     : g.kind == "noise" ? "sensor bias"
+                                         : o.input,
+                     g.amplitude, g.unit);
+    const std::string& y = plant.block.output;
+    s += "  closed loop  " +
+         (g.closed.figures ? RegulatorText(*g.closed.figures, y, unit)
+                           : std::string("no figures (unstable, or no response)")) +
+         "\n";
+    if (g.open)
+      s += "  open loop    " +
+           (g.open->figures ? RegulatorText(*g.open->figures, y, unit)
+                            : std::string("no figures (the plant alone is not stable)")) +
+           "\n";
+    std::cout << s;
+    return;
+  }
   s += fmt::format("step       reference {:g} {} (linear closed loop)\n", o.reference, unit.name);
-  if (step.figures) {
-    const StepFigures& f = *step.figures;
+  if (step->figures) {
+    const StepFigures& f = *step->figures;
     s +=
         fmt::format("  final {:.4f} {}, rise time {}, overshoot {}, settling (2%) {}\n",
                     f.final_value * unit.scale, unit.name, Opt(f.rise_time, "{:.3f}", " s"),
@@ -340,6 +469,29 @@ void RunNonlinear(const Options& o, const Case& c, const TrimResult& trim, const
                     run.simulation.t_end, *run.simulation.stop_reason));
 }
 
+// --locus KMIN:KMAX[:N] (N default 101).
+void RunLocus(const Options& o, const Case& c, const LoopPlant& plant) {
+  const std::optional<std::vector<double>> v = SplitRange(o.locus);
+  if (!v || v->size() < 2 || v->size() > 3 || (v->size() == 3 && ((*v)[2] != std::floor((*v)[2]))))
+    throw InputError("--locus: expected KMIN:KMAX[:N] (N a whole number of gains), got '" +
+                     o.locus + "'");
+  const double kmin = (*v)[0], kmax = (*v)[1];
+  const double n = v->size() == 3 ? (*v)[2] : 101.0;
+  if (!(kmin < kmax) || !std::isfinite(kmin) || !std::isfinite(kmax) ||
+      std::max(std::abs(kmin), std::abs(kmax)) > kMaxLoopGain)
+    throw InputError(fmt::format("--locus: needs finite KMIN < KMAX within +-{:g}, got '{}'",
+                                 kMaxLoopGain, o.locus));
+  if (!(n >= 2 && n <= kMaxRootLocusPoints))
+    throw InputError(fmt::format("--locus: N must be 2 to {}, got {:g}", kMaxRootLocusPoints, n));
+  const RootLocus locus = ComputeRootLocus(plant, o.design, kmin, kmax, static_cast<int>(n));
+  if (!o.plot.empty())
+    PlotRootLocus(locus, c.aircraft.name + ": " + plant.block.output + " -> " + o.input, o.plot);
+  if (o.common.json)
+    std::cout << RootLocusJson(locus, o.input, plant.block.output);
+  else if (o.plot != "-")
+    std::cout << c.aircraft.name + "\n" + RootLocusTable(locus);
+}
+
 }  // namespace
 
 void AddLoopCommand(CLI::App& app) {
@@ -364,6 +516,15 @@ void AddLoopCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--derivative-filter", o->design.derivative_filter,
                   "tau_d of the derivative filter s/(tau_d s + 1), s (default 0.01)");
+  const std::map<std::string, LoopAction> actions{{"error", LoopAction::kError},
+                                                  {"measurement", LoopAction::kMeasurement}};
+  cmd->add_option("--derivative-on", o->design.derivative_on,
+                  "Signal of the KD term: error (e = r - z, default) or measurement (-z: no "
+                  "kick on a reference step)")
+      ->transform(CLI::CheckedTransformer(actions));
+  cmd->add_option("--proportional-on", o->design.proportional_on,
+                  "Signal of the KP term: error (default) or measurement (-z; needs KI != 0)")
+      ->transform(CLI::CheckedTransformer(actions));
   cmd->add_option("--sensor-gain", o->design.sensor_gain, "Sensor gain k_s (default 1)");
   cmd->add_option("--sensor-lag", o->design.sensor_lag, "Sensor lag tau_s, s (default 0: none)");
   cmd->add_option("--washout", o->design.washout,
@@ -371,9 +532,18 @@ void AddLoopCommand(CLI::App& app) {
   cmd->add_option("--actuator-lag", o->design.actuator_lag,
                   "Actuator lag 1/(tau s + 1), tau in s (default 0: none)");
   cmd->add_option("--sign", o->design.sign, "Feedback sign: -1 e = r - y (default), +1 e = r + y");
-  cmd->add_option(
+  auto* reference = cmd->add_option(
       "--reference", o->reference,
       "Reference step: deg (deg/s) for an angle (rate), m/s for u, w, V, v (default 1)");
+  auto* disturbance =
+      cmd->add_option("--disturbance", o->disturbance,
+                      "Regulator view, no reference: the step response to a gust (m/s), noise "
+                      "(a sensor bias, the measured unit) or input (at the control, deg; throttle "
+                      "0..1)")
+          ->check(CLI::IsMember({"gust", "noise", "input"}));
+  cmd->add_option("--disturbance-amplitude", o->disturbance_amplitude,
+                  "Size of the --disturbance step (default 1)")
+      ->needs(disturbance);
   cmd->add_option("--wmin", o->wmin, "Lowest frequency of the Nyquist/Nichols data, rad/s (1e-3)");
   cmd->add_option("--wmax", o->wmax, "Highest frequency, rad/s (default 100)");
   cmd->add_option("--points", o->points, "Frequencies, log-spaced (default 200)");
@@ -382,9 +552,15 @@ void AddLoopCommand(CLI::App& app) {
                   "history); - for stdout");
   cmd->add_option("--plot", o->plot,
                   "Nichols, Nyquist and step: FILE.svg, FILE.png or - (terminal)");
-  cmd->add_flag(
+  disturbance->excludes(reference);
+  auto* locus = cmd->add_option(
+      "--locus", o->locus,
+      "Root locus against the loop gain k (L = k L0): KMIN:KMAX[:N], N gains (default 101)");
+  auto* nonlinear = cmd->add_flag(
       "--nonlinear", o->nonlinear,
       "Simulate the nonlinear closed loop from trim (CVODE, control limits, anti-windup)");
+  nonlinear->excludes(disturbance);
+  locus->excludes(nonlinear)->excludes(disturbance)->excludes(reference);
   cmd->add_option("--duration", o->duration, "Nonlinear run, s (default 30)");
   cmd->add_option("--rate", o->rate, "Nonlinear output samples per second, Hz (default 20)");
   cmd->callback([o] {
@@ -400,26 +576,40 @@ void AddLoopCommand(CLI::App& app) {
     if (o->nonlinear && !op.trim)
       throw InputError(c.aircraft.name + ": --nonlinear needs an `aerodynamics` block");
     const LoopPlant plant = LoopPlantAt(c.aircraft, op, o->input, measure);
+    if (!o->locus.empty()) {
+      if (!o->csv.empty()) throw InputError("--csv: not written with --locus (use --json)");
+      RunLocus(*o, c, plant);
+      return;
+    }
     if (o->nonlinear) {
       MakeCompensator(o->design);  // bad design flags fail before the run
       RunNonlinear(*o, c, *op.trim, measure, unit);
       return;
     }
     const LoopAnalysis a = AnalyzeLoop(plant, o->design);
-    const ClosedLoopStep step = ReferenceStep(a, o->reference / unit.scale);
+    std::optional<ClosedLoopStep> step;
+    std::optional<Regulator> regulator;
+    if (o->disturbance.empty())
+      step = ReferenceStep(a, o->reference / unit.scale);
+    else
+      regulator = MakeRegulator(*o, a, plant, unit);
     const LoopFrequencyData data = OpenLoopFrequencyData(a.open_loop_hessenberg, a.open_loop_tf,
                                                          LogSpace(o->wmin, o->wmax, o->points));
     if (!o->csv.empty()) WriteFileAtomically(o->csv, NyquistCsv(data));
     if (!o->plot.empty())
-      DrawPlot(FrequencyPlot(c.aircraft.name + ": " + plant.block.output + " -> " + o->input,
-                             OpenLoopFrequencyData(a.open_loop_hessenberg, a.open_loop_tf,
-                                                   PlotFrequencies(o->wmin, o->wmax, o->points)),
-                             a.margins, step, unit),
+      DrawPlot(FrequencyPlot(
+                   c.aircraft.name + ": " + plant.block.output + " -> " + o->input,
+                   OpenLoopFrequencyData(a.open_loop_hessenberg, a.open_loop_tf,
+                                         PlotFrequencies(o->wmin, o->wmax, o->points)),
+                   a.margins,
+                   TimePanel(step ? &*step : nullptr, regulator ? &*regulator : nullptr, unit)),
                o->plot);
+    const ClosedLoopStep* step_ptr = step ? &*step : nullptr;
+    const Regulator* regulator_ptr = regulator ? &*regulator : nullptr;
     if (o->common.json)
-      WriteJson(*o, a, plant, step, unit);
+      WriteJson(*o, a, plant, step_ptr, regulator_ptr, unit);
     else if (o->csv != "-" && o->plot != "-")
-      WriteTable(*o, c, a, plant, step, unit);
+      WriteTable(*o, c, a, plant, step_ptr, regulator_ptr, unit);
   });
 }
 

@@ -11,6 +11,7 @@
 //   washout    z = tau_w s / (tau_w s + 1) z_s                      (only where tau_w > 0)
 //   error      e = r + sign z                                      (eq. 7.4: e = r - z)
 //   controller u_cmd = J(s) e,  J(s) = ki / s + kp + kd s / (tau_d s + 1)   (eq. 7.8 made proper)
+//              (with LoopAction::kMeasurement the kd or kp term takes sign z in place of e)
 //   actuator   c = u_cmd / (tau_a s + 1)                            (only where tau_a > 0)
 // and the control applied is c_trim + c. The open loop is L(s) = -sign J(s) A(s) F(s) H(s) W(s):
 // 1 + L = 0 is the closed loop's characteristic equation for either sign (eq. 7.9).
@@ -40,6 +41,12 @@ inline constexpr double kDefaultDerivativeFilter = 0.01;
 // loop's matrix overflows and its eigenvalues are not computed (QR does not converge).
 inline constexpr double kMaxLoopGain = 1e6;
 
+// The signal a term of the controller acts on: the error e = r + sign z of eq. 7.4 (the
+// notes' J(s) e, the default), or the measurement alone, sign z (the error with r = 0), so that a
+// reference step does not kick the actuator through that term. Only the path from r changes
+// (G_yr); the loop from y is the same, so the poles, margins, G_yn and G_yg are too.
+enum class LoopAction { kError, kMeasurement };
+
 struct LoopDesign {
   double kp = 0, ki = 0, kd = 0;  // k2, k1, k3 of eq. 7.8: per rad of error (SI)
   double derivative_filter = kDefaultDerivativeFilter;  // tau_d, s (> 0; used where kd != 0)
@@ -48,6 +55,8 @@ struct LoopDesign {
   double washout = 0;                                   // tau_w, s; 0: none
   double actuator_lag = 0;                              // tau_a, s; 0: none
   int sign = -1;  // e = r + sign z: -1 negative feedback (the default), +1 positive
+  LoopAction derivative_on = LoopAction::kError;    // the kd term's signal
+  LoopAction proportional_on = LoopAction::kError;  // the kp term's signal (ki: always e)
 };
 
 // Everything of the loop but the plant, as a linear system from [y, r] to the control c:
@@ -91,20 +100,29 @@ LoopPlant MakeLoopPlant(const LinearizedAircraft& model, const std::string& inpu
                         const std::vector<std::pair<std::string, double>>& measure);
 
 // The closed loop as one state space (plant states, then the compensator's), inputs
-// [r, n, g], outputs y (the plant output) and c (the control increment).
-enum LoopInput : int { kReferenceInput = 0, kNoiseInput = 1, kGustInput = 2 };
+// [r, n, g, d], outputs y (the plant output) and c (the control increment the compensator
+// commands). d is a disturbance at the plant's input: the control applied is c_trim + c + d (a
+// trim change, a control offset), in the control's own unit (rad; throttle 0..1).
+enum LoopInput : int {
+  kReferenceInput = 0,
+  kNoiseInput = 1,
+  kGustInput = 2,
+  kInputDisturbance = 3
+};
+inline constexpr int kLoopInputs = 4;
 struct ClosedLoop {
   Eigen::MatrixXd A;
-  Eigen::Matrix<double, Eigen::Dynamic, 3> B;
+  Eigen::Matrix<double, Eigen::Dynamic, kLoopInputs> B;
   Eigen::RowVectorXd C_y, C_c;
-  Eigen::RowVector3d D_y, D_c;
+  Eigen::Matrix<double, 1, kLoopInputs> D_y, D_c;
   std::vector<std::string> states;
+  int plant_states = 0;  // the first plant_states of `states` are the plant's
 };
 // Throws InputError where the loop has an algebraic loop with no solution (1 - D_plant D_comp = 0).
 ClosedLoop MakeClosedLoop(const LoopPlant& plant, const Compensator& compensator);
 
-// G_yr, G_yn, G_yg of eqs. 7.6, 7.9 as SISO blocks (or, with control_output, the same inputs to
-// the control c), ready for ComputeTransferFunction, StepResponse, Bode.
+// G_yr, G_yn, G_yg of eqs. 7.6, 7.9 (and G_yd) as SISO blocks (or, with control_output, the same
+// inputs to the control c), ready for ComputeTransferFunction, StepResponse, Bode.
 StateSpace ClosedLoopBlock(const ClosedLoop& loop, LoopInput input, bool control_output = false);
 
 // L(s) = -(compensator from y to c) F(s): the loop broken at the plant's control input.
@@ -159,6 +177,36 @@ LoopFrequencyData OpenLoopFrequencyData(const HessenbergRealization& open_loop,
                                         const TransferFunction& open_loop_tf,
                                         const std::vector<double>& frequency);
 
+// The closed-loop poles named as modes, one name per pole of `poles` (the eigenvalues of
+// loop.A; a conjugate pair alike). Each pole is split between the plant's states and the
+// compensator's by its participation factors |w_k v_k| / sum |w_j v_j| (w, v the left and right
+// eigenvectors: invariant under a scaling of the states, so m/s and rad compare). A pole mostly
+// (> 1/2) of the plant is named as modes.hpp names the block's modes (NameModes), on the plant
+// part of its eigenvector (psi, where the plant leaves it out, from psi' = r: psi = r / lambda,
+// the wings-level kinematics); one the rules leave unnamed is `longitudinal_oscillation`,
+// `lateral_real`, ..., and a plant whose states are not an aircraft block's is `plant`. Other
+// poles take the name of the compensator state with the largest participation: `actuator`,
+// `sensor`, `washout`, `integral`, `derivative_filter`.
+std::vector<std::string> ClosedLoopModeNames(const ClosedLoop& loop,
+                                             const std::vector<std::complex<double>>& poles);
+// The names a designer gives the poles `poles` of the loop with the gain `gain` in series with
+// the controller (1: the design; root_locus.hpp): the mode each comes from, followed along the
+// root locus from gain 0, where plant and compensator are apart and ClosedLoopModeNames names
+// the plant's poles as the aircraft's modes and the compensator's after its states. (Named
+// directly at the design gain by content, a pole the loop merges with a compensator state can
+// take another mode's name: the 747 yaw damper's roll-washout pair reads as the Dutch roll.)
+// A conjugate pair takes its upper root's name.
+std::vector<std::string> ClosedLoopModeNamesAt(const LoopPlant& plant,
+                                               const Compensator& compensator, double gain,
+                                               const std::vector<std::complex<double>>& poles);
+
+// The eigenvalues of a closed loop's A, sorted by real part then imaginary part (conjugates
+// adjacent, upper first); and asymptotic stability: every pole left of the imaginary axis by
+// more than 1e-10 of the spectrum's scale max(1, |poles|) (an uncontrolled integrator at 0
+// computes as +-1e-14 and is not stable).
+std::vector<std::complex<double>> PolesOf(const Eigen::MatrixXd& A);
+bool AllPolesStable(const std::vector<std::complex<double>>& poles);
+
 // The whole analysis of one loop.
 struct LoopAnalysis {
   Compensator compensator;
@@ -169,6 +217,7 @@ struct LoopAnalysis {
   StabilityMargins margins;
   NyquistCount nyquist;
   std::vector<std::complex<double>> closed_loop_poles;  // eigenvalues of closed_loop.A
+  std::vector<std::string> closed_loop_modes;           // ClosedLoopModeNames, per pole
   bool stable = false;  // every pole with Re < -1e-10 max(1, |poles|)
 };
 LoopAnalysis AnalyzeLoop(const LoopPlant& plant, const LoopDesign& design);
@@ -182,5 +231,31 @@ struct ClosedLoopStep {
 };
 ClosedLoopStep ReferenceStep(const LoopAnalysis& analysis, double amplitude,
                              std::optional<double> duration = std::nullopt);
+
+// The regulator's view (no reference): the linear closed loop's response y(t) from rest to a
+// step of `amplitude` in the gust g (m/s), the sensor noise n (a sensor bias, in y's unit) or
+// the input disturbance d (the control's unit), over the step grid of its poles, and figures
+// that mean something for a regulator. The figures are empty where the loop is unstable or the
+// response is zero throughout.
+struct RegulatorFigures {
+  double peak = 0;       // the deviation of largest |y| (signed), on the sampled grid
+  double peak_time = 0;  // s
+  double residual = 0;   // y(inf) = amplitude G(0): the deviation the loop leaves
+  // s: from then on |y - residual| <= 5 % of |peak|; empty if still outside at the end.
+  std::optional<double> recovery_time;
+};
+RegulatorFigures ComputeRegulatorFigures(const TimeResponse& response, double residual);
+struct DisturbanceResponse {
+  TimeResponse response;
+  std::optional<RegulatorFigures> figures;
+};
+DisturbanceResponse DisturbanceStep(const LoopAnalysis& analysis, LoopInput input, double amplitude,
+                                    std::optional<double> duration = std::nullopt);
+// The same step on the plant alone (the loop open: the unaugmented aircraft), for comparison:
+// gust or input disturbance only (the noise does not reach an open loop's y). Throws
+// InputError for the noise or the reference.
+DisturbanceResponse OpenLoopDisturbanceStep(const LoopPlant& plant, LoopInput input,
+                                            double amplitude,
+                                            std::optional<double> duration = std::nullopt);
 
 }  // namespace flightsim

@@ -80,6 +80,13 @@ struct AircraftModes {
 };
 AircraftModes Modes(const LinearizedAircraft& linear);
 
+// Names `modes` of one block by their roots and eigenvector content, as the blocks' own modes
+// are named (Tables 5.1-5.5): each mode's eigenvector lists the block's components by the names
+// above (u_hat, alpha, theta | beta, p_hat, phi, psi; absent ones count as 0) and is normalized
+// here as the tables are. A mode the rules leave unnamed keeps its name (e.g. empty). Used for
+// the poles of a closed loop, whose plant part is a block's motion (loop.hpp).
+void NameModes(Block block, std::vector<Mode>& modes);
+
 // The mode named `name` in a block, or nullptr.
 const Mode* FindMode(const BlockModes& modes, const std::string& name);
 
