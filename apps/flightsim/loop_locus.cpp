@@ -108,7 +108,9 @@ void PlotRootLocus(const RootLocus& locus, const std::string& title, const std::
     auto it = std::find(modes.begin(), modes.end(), b.mode);
     const bool first = it == modes.end();
     if (first) it = modes.insert(modes.end(), b.mode);
-    PlotSeries s{first ? b.mode : "", {}, {}, false};
+    std::string label = b.mode;  // gnuplot reads _ as a subscript
+    std::replace(label.begin(), label.end(), '_', ' ');
+    PlotSeries s{first ? label : "", {}, {}, false};
     s.color = static_cast<int>(it - modes.begin()) + 1;
     for (const std::complex<double>& p : b.poles) {
       s.x.push_back(p.real());
