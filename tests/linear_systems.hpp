@@ -2,12 +2,41 @@
 // independent fixed-step RK4 integration of x' = A x + B f(t), y = C x + D f.
 #pragma once
 
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <complex>
 #include <functional>
 #include <vector>
 
 #include "flightsim/state_space.hpp"
 
 namespace flightsim::testing {
+
+// G(s) = C (sI - A)^-1 B + D by a dense complex LU: independent of the Hessenberg path the
+// library's transfer functions, frequency responses and margins take.
+inline std::complex<double> DirectG(const StateSpace& ss, std::complex<double> s) {
+  using Complex = std::complex<double>;
+  const int n = static_cast<int>(ss.A.rows());
+  if (n == 0) return ss.D;
+  const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(n, n) - ss.A.cast<Complex>();
+  return (ss.C.cast<Complex>() * M.partialPivLu().solve(ss.B.cast<Complex>())).value() + ss.D;
+}
+
+// Every root of `a` has one of `b` within tol * max(1, |root|), paired one to one.
+inline void ExpectSameRoots(std::vector<std::complex<double>> a,
+                            std::vector<std::complex<double>> b, double tol) {
+  using Complex = std::complex<double>;
+  ASSERT_EQ(a.size(), b.size());
+  for (const Complex& x : a) {
+    auto best = std::min_element(b.begin(), b.end(), [&](Complex p, Complex q) {
+      return std::abs(p - x) < std::abs(q - x);
+    });
+    EXPECT_LT(std::abs(*best - x), tol * std::max(1.0, std::abs(x))) << x << " vs " << *best;
+    b.erase(best);
+  }
+}
 
 // Etkin & Reid, Dynamics of Flight, 3rd ed., §6.2 (Boeing 747, 40 000 ft, Mach 0.8), states
 // [u (ft/s), w (ft/s), q (rad/s), theta (rad)], elevator column of §7 (rad).

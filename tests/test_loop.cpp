@@ -17,14 +17,6 @@ namespace {
 
 using Complex = std::complex<double>;
 
-// G(s) = C (sI - A)^-1 B + D by a dense complex LU: independent of the Hessenberg path.
-Complex DirectG(const StateSpace& ss, Complex s) {
-  const int n = static_cast<int>(ss.A.rows());
-  if (n == 0) return ss.D;
-  const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(n, n) - ss.A.cast<Complex>();
-  return (ss.C.cast<Complex>() * M.partialPivLu().solve(ss.B.cast<Complex>())).value() + ss.D;
-}
-
 std::vector<Complex> Eig(const Eigen::MatrixXd& M) {
   Eigen::EigenSolver<Eigen::MatrixXd> es(M, false);
   return {es.eigenvalues().data(), es.eigenvalues().data() + es.eigenvalues().size()};
@@ -41,17 +33,6 @@ std::vector<Complex> Roots(std::vector<double> p) {
 }
 
 // Every element of `a` has a distinct partner in `b` within tol * max(1, |a|).
-void ExpectSameRoots(std::vector<Complex> a, std::vector<Complex> b, double tol) {
-  ASSERT_EQ(a.size(), b.size());
-  for (const Complex& x : a) {
-    auto best = std::min_element(b.begin(), b.end(), [&](Complex p, Complex q) {
-      return std::abs(p - x) < std::abs(q - x);
-    });
-    EXPECT_LT(std::abs(*best - x), tol * std::max(1.0, std::abs(x))) << x << " vs " << *best;
-    b.erase(best);
-  }
-}
-
 LoopDesign Pid(double kp, double ki = 0, double kd = 0) {
   LoopDesign d;
   d.kp = kp, d.ki = ki, d.kd = kd;

@@ -17,13 +17,6 @@ namespace {
 
 using Complex = std::complex<double>;
 
-// L(s) = C (sI - A)^-1 B + D by a dense complex LU: not the Hessenberg path ComputeMargins uses.
-Complex DenseL(const StateSpace& ss, Complex s) {
-  const int n = static_cast<int>(ss.A.rows());
-  const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(n, n) - ss.A.cast<Complex>();
-  return (ss.C.cast<Complex>() * M.partialPivLu().solve(ss.B.cast<Complex>())).value() + ss.D;
-}
-
 // Bisection in log w of a sign change of f between w0 and w1, to 1e-15 relative.
 double Bisect(const std::function<double(double)>& f, double w0, double w1) {
   double a = std::log(w0), b = std::log(w1);
@@ -43,7 +36,7 @@ Scan DenseScan(const StateSpace& l, const TransferFunction& tf) {
   const std::vector<double> grid = MarginGrid(tf);
   const double lo = grid.front(), hi = grid.back();
   const int n = static_cast<int>(10000 * std::log10(hi / lo));
-  auto at = [&](double w) { return DenseL(l, Complex(0.0, w)); };
+  auto at = [&](double w) { return DirectG(l, Complex(0.0, w)); };
   auto magnitude = [&](double w) { return std::abs(at(w)) - 1.0; };
   auto imaginary = [&](double w) { return at(w).imag(); };
   Scan scan;

@@ -21,13 +21,6 @@ namespace {
 
 using Complex = std::complex<double>;
 
-// G(s) = C (sI - A)^-1 B + D by a dense complex LU.
-Complex DirectG(const StateSpace& ss, Complex s) {
-  const int n = static_cast<int>(ss.A.rows());
-  const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(n, n) - ss.A.cast<Complex>();
-  return (ss.C.cast<Complex>() * M.partialPivLu().solve(ss.B.cast<Complex>())).value() + ss.D;
-}
-
 LoopDesign Pd(double kp, double kd, LoopAction derivative_on) {
   LoopDesign d;
   d.kp = kp, d.kd = kd;

@@ -20,12 +20,6 @@ namespace {
 
 using Complex = std::complex<double>;
 
-Complex DirectG(const StateSpace& ss, Complex s) {
-  const int n = static_cast<int>(ss.A.rows());
-  const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(n, n) - ss.A.cast<Complex>();
-  return (ss.C.cast<Complex>() * M.partialPivLu().solve(ss.B.cast<Complex>())).value() + ss.D;
-}
-
 // Plant F = 1/(s + 1), c = kp (r - (y + n)) through an actuator 1/(tau s + 1), d added at the
 // plant's input after the actuator: y = F (A c + d), so G_yd = F / (1 + kp A F) and
 // G_yn = -kp A F / (1 + kp A F).
@@ -148,7 +142,9 @@ TEST(LoopRegulator, YawDamperDutchRollIsNamedByWhereItComesFrom) {
     if (p.imag() <= 0.0) continue;
     ++pairs;
     const double zeta = -p.real() / std::abs(p);
-    if (a.closed_loop_modes[i] == "dutch_roll") EXPECT_NEAR(zeta, 0.26, 0.01);
+    if (a.closed_loop_modes[i] == "dutch_roll") {
+      EXPECT_NEAR(zeta, 0.26, 0.01);
+    }
   }
   EXPECT_EQ(pairs, 2);
   EXPECT_EQ(std::count(a.closed_loop_modes.begin(), a.closed_loop_modes.end(), "dutch_roll"), 2);

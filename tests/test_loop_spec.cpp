@@ -14,6 +14,7 @@
 #include "flightsim/analysis.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/loop_spec.hpp"
+#include "linear_systems.hpp"
 
 namespace flightsim::testing {
 namespace {
@@ -40,17 +41,6 @@ std::vector<Complex> Poles(const SpecAnalysis& a) {
 }
 
 // Every element of `a` has a distinct partner in `b` within tol * max(1, |a|).
-void ExpectSameRoots(std::vector<Complex> a, std::vector<Complex> b, double tol) {
-  ASSERT_EQ(a.size(), b.size());
-  for (const Complex& x : a) {
-    auto best = std::min_element(b.begin(), b.end(), [&](Complex p, Complex q) {
-      return std::abs(p - x) < std::abs(q - x);
-    });
-    EXPECT_LT(std::abs(*best - x), tol * std::max(1.0, std::abs(x))) << x << " vs " << *best;
-    b.erase(best);
-  }
-}
-
 // Headline margins equal to `tol` relative (frequency and value).
 void ExpectSameMargins(const StabilityMargins& a, const StabilityMargins& b, double tol) {
   ASSERT_EQ(a.gain_margin.has_value(), b.gain_margin.has_value());

@@ -16,14 +16,6 @@ namespace {
 
 using Complex = std::complex<double>;
 
-// G(s) by a dense complex LU of sI - A: independent of the Hessenberg path.
-Complex DirectG(const StateSpace& ss, Complex s) {
-  const int n = static_cast<int>(ss.A.rows());
-  const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(n, n) - ss.A.cast<Complex>();
-  const Eigen::VectorXcd x = M.partialPivLu().solve(ss.B.cast<Complex>());
-  return (ss.C.cast<Complex>() * x).value() + ss.D;
-}
-
 const Complex kTestPoints[] = {{0.0, 0.05}, {0.1, 1.0}, {-0.2, 0.3}, {1.5, -2.0}, {0.0, 20.0}};
 
 TEST(TransferFunction, Etkin747PolesArePublished) {

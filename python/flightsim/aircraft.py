@@ -198,20 +198,24 @@ class OperatingPoint:
 
     def loop(self, input="elevator", output=None, measure=None, kp=0.0, ki=0.0, kd=0.0,
              reference=1.0, derivative_filter=0.01, sensor_gain=1.0, sensor_lag=0.0,
-             washout=0.0, actuator_lag=0.0, sign=-1):
+             washout=0.0, actuator_lag=0.0, sign=-1, proportional_on="error",
+             derivative_on="error"):
         """A feedback loop closed on the body-axes linear model, as ``flightsim loop``: the
         control ``input``, the measured ``output`` (or ``measure``, a dict signal -> gain of
         one block, e.g. ``{"q": 1, "theta": 0.5}``), the PID ``kp``, ``ki``, ``kd`` (per rad
         of error, SI), the filter, sensor, washout and actuator time constants (s) and
-        ``sign`` (-1 negative feedback). Returns ``loop --json``'s content as a dict:
+        ``sign`` (-1 negative feedback), and the signal of the ``kp`` and ``kd`` terms
+        (``proportional_on``, ``derivative_on``: "error" e = r - z, or "measurement" -z, so a
+        reference step does not kick the actuator). Returns ``loop --json``'s content as a dict:
         ``open_loop`` (margins, crossovers, Nyquist counts, poles), ``closed_loop`` (poles,
-        stable, ``step``: the figures of a step of ``reference`` in r, in the unit of the
+        ``modes``: the mode each pole is named as, stable, ``step``: the figures of a step of ``reference`` in r, in the unit of the
         measured signal), ``design``, and
         ``open_loop_system``, L(s) as a python-control ``StateSpace``."""
         return frequency.loop(self._native, input, output, measure, kp, ki, kd, reference,
                               derivative_filter=derivative_filter, sensor_gain=sensor_gain,
                               sensor_lag=sensor_lag, washout=washout, actuator_lag=actuator_lag,
-                              sign=sign)
+                              sign=sign, proportional_on=proportional_on,
+                              derivative_on=derivative_on)
 
     # Time responses. Every one returns a pandas DataFrame with the columns of the command
     # line's CSV: t, x, y, z, u, v, w, p, q, r, phi, theta, psi, V, alpha, beta, altitude,

@@ -46,7 +46,8 @@ def loop(point, input, output, measure, kp, ki, kd, reference, **design):
 
     native = _flightsim.loop(point, input, _measure(output, measure), kp=float(kp),
                              ki=float(ki), kd=float(kd), reference=float(reference),
-                             **{k: (int(v) if k == "sign" else float(v))
+                             **{k: (int(v) if k == "sign" else
+                                    str(v) if k.endswith("_on") else float(v))
                                 for k, v in design.items()})
     system = native.pop("open_loop_system")
     closed = dict(native["closed_loop"], step=dict(reference=float(reference), **native["step"]))

@@ -162,15 +162,19 @@ py::list ApproximationsOf(const ModeView& v) {
   return out;
 }
 
+// One MIL-F-8785C verdict as the JSON's handling_qualities.verdicts have it.
+py::dict VerdictDict(const Verdict& e) {
+  return py::dict("criterion"_a = e.criterion, "paragraph"_a = e.paragraph,
+                  "value"_a = Number(e.value), "unit"_a = e.unit,
+                  "level"_a = e.level ? py::object(py::int_(*e.level)) : py::none(),
+                  "verdict"_a = LevelName(e.level), "limits"_a = e.limits);
+}
+
 // The file's MIL-F-8785C verdicts on the mode, as `modes --json`'s handling_qualities has them.
 py::list VerdictsOf(const ModeView& v) {
   py::list out;
   for (const Verdict& e : v.analysis->verdicts)
-    if (Judges(e.criterion, v.mode->name))
-      out.append(py::dict("criterion"_a = e.criterion, "paragraph"_a = e.paragraph,
-                          "value"_a = Number(e.value), "unit"_a = e.unit,
-                          "level"_a = e.level ? py::object(py::int_(*e.level)) : py::none(),
-                          "verdict"_a = LevelName(e.level), "limits"_a = e.limits));
+    if (Judges(e.criterion, v.mode->name)) out.append(VerdictDict(e));
   return out;
 }
 
@@ -289,13 +293,18 @@ Attributes (read-only):
       });
 }
 
-// One sweep point as an object of `flightsim sweep --json`'s points: condition, then either
-// error or trim and modes (the brief figures, complex numbers as {"re", "im"}).
-py::dict SweepPointDict(const SweepPoint& p) {
+// One sweep point as an object of `flightsim sweep --json`'s points: condition, the loading
+// where one was asked (mass, cg, cg_mac), then either error or trim, modes (the brief figures,
+// complex numbers as {"re", "im"}), static_margin and, where the file has flying_qualities,
+// handling_qualities.
+py::dict SweepPointDict(const SweepPoint& p, const std::optional<FlyingQualities>& fq) {
   py::dict d;
   d["condition"] = p.condition ? ConditionDict(*p.condition)
                                : py::dict("altitude"_a = p.altitude, "speed"_a = Number(p.speed),
                                           "mach"_a = Number(p.mach));
+  if (p.mass) d["mass"] = *p.mass;
+  if (p.cg) d["cg"] = *p.cg;
+  if (p.cg_mac) d["cg_mac"] = *p.cg_mac;
   if (!p.modes) {
     d["error"] = p.error;
     return d;
@@ -305,6 +314,14 @@ py::dict SweepPointDict(const SweepPoint& p) {
   for (const BlockModes* b : {&p.modes->longitudinal, &p.modes->lateral})
     for (const Mode& m : b->modes) modes.append(FiguresDict(m, ReIm));
   d["modes"] = modes;
+  d["static_margin"] = Number(p.static_margin);
+  if (fq) {
+    py::list verdicts;
+    for (const Verdict& v : p.levels) verdicts.append(VerdictDict(v));
+    d["handling_qualities"] =
+        py::dict("class"_a = ClassName(fq->aircraft_class),
+                 "category"_a = std::string(1, fq->category), "verdicts"_a = verdicts);
+  }
   return d;
 }
 
@@ -378,6 +395,14 @@ py::dict TransferDict(const Transfer& t) {
 
 // `loop --json`'s open_loop, closed_loop and step objects (the poles as complex numbers), and
 // the open loop L(s) as a state space for python-control.
+// The signal of a PID term, LoopDesign::derivative_on or ::proportional_on, by its name.
+LoopAction LoopActionNamed(const char* field, const std::string& name) {
+  if (name == "error") return LoopAction::kError;
+  if (name == "measurement") return LoopAction::kMeasurement;
+  throw InputError(std::string(field) + ": must be \"error\" or \"measurement\", got \"" + name +
+                   "\"");
+}
+
 py::dict LoopDict(const Loop& loop) {
   const LoopAnalysis& a = loop.analysis;
   const StabilityMargins& m = a.margins;
@@ -405,7 +430,8 @@ py::dict LoopDict(const Loop& loop) {
           "phase_crossovers"_a = phase_crossovers, "gain_crossovers"_a = gain_crossovers,
           "unstable_poles"_a = a.nyquist.open_loop_unstable,
           "encirclements"_a = a.nyquist.encirclements, "poles"_a = a.open_loop_tf.poles),
-      "closed_loop"_a = py::dict("poles"_a = a.closed_loop_poles, "stable"_a = a.stable,
+      "closed_loop"_a = py::dict("poles"_a = a.closed_loop_poles, "modes"_a = a.closed_loop_modes,
+                                 "stable"_a = a.stable,
                                  "nyquist_unstable_poles"_a = a.nyquist.closed_loop_unstable,
                                  "states"_a = a.closed_loop.states),
       "step"_a = py::dict(
@@ -521,13 +547,24 @@ PYBIND11_MODULE(_flightsim, m) {
       [](const OperatingPoint& p, const std::string& input,
          const std::vector<std::pair<std::string, double>>& measure, double kp, double ki,
          double kd, double derivative_filter, double sensor_gain, double sensor_lag, double washout,
-         double actuator_lag, int sign, double reference) {
-        const LoopDesign design{
-            kp, ki, kd, derivative_filter, sensor_gain, sensor_lag, washout, actuator_lag, sign};
+         double actuator_lag, int sign, double reference, const std::string& proportional_on,
+         const std::string& derivative_on) {
+        const LoopDesign design{kp,
+                                ki,
+                                kd,
+                                derivative_filter,
+                                sensor_gain,
+                                sensor_lag,
+                                washout,
+                                actuator_lag,
+                                sign,
+                                LoopActionNamed("derivative_on", derivative_on),
+                                LoopActionNamed("proportional_on", proportional_on)};
         return LoopDict(WithoutGil([&] { return LoopAt(p, input, measure, design, reference); }));
       },
       "point"_a, "input"_a, "measure"_a, "kp"_a, "ki"_a, "kd"_a, "derivative_filter"_a,
-      "sensor_gain"_a, "sensor_lag"_a, "washout"_a, "actuator_lag"_a, "sign"_a, "reference"_a);
+      "sensor_gain"_a, "sensor_lag"_a, "washout"_a, "actuator_lag"_a, "sign"_a, "reference"_a,
+      "proportional_on"_a = "error", "derivative_on"_a = "error");
   // A time response: the inputs from a pulse (`shape` step, impulse or doublet of `input`) or
   // from a history in the CSV form of `sim --inputs` (`history`: its text, named `source` in
   // messages; or `history_path`, a file).
@@ -600,7 +637,8 @@ PYBIND11_MODULE(_flightsim, m) {
           SweepAircraft(aircraft, arguments, [&](const SweepPoint& p) { points.push_back(p); });
         });
         py::list out;
-        for (const SweepPoint& p : points) out.append(SweepPointDict(p));
+        for (const SweepPoint& p : points)
+          out.append(SweepPointDict(p, aircraft->flying_qualities));
         return out;
       },
       "aircraft"_a, "altitudes"_a, "speeds"_a, "machs"_a, "threads"_a = 0, "glide"_a = false,

@@ -197,16 +197,22 @@ Eigen::MatrixXd ResponseSignals(const SimulationResult& r) {
 
 void SweepAircraft(const std::shared_ptr<const Aircraft>& file, const SweepArguments& arguments,
                    const std::function<void(const SweepPoint&)>& sink) {
-  const std::shared_ptr<const Aircraft> aircraft = AtLoading(file, arguments.loading);
   SweepRequest request;
-  request.base = StartCondition(*aircraft);
+  request.base = StartCondition(*file);
   request.altitudes = arguments.altitudes;
   request.speeds = arguments.speeds;
   request.machs = arguments.machs;
   request.threads = arguments.threads;
   request.trim.glide = arguments.glide;
   request.trim.throttle = arguments.throttle;
-  InKeywords([&] { Sweep(*aircraft, request, sink); });
+  // The loading through the sweep (AircraftAtLoading per point), as `sweep --mass --cg`; one
+  // loading for every point, so a loading the aircraft refuses is an InputError up front.
+  const Loading& l = arguments.loading;
+  AtLoading(file, l);
+  if (l.mass) request.masses = {*l.mass};
+  if (l.cg) request.cgs = {*l.cg};
+  if (l.cg_mac) request.cg_macs = {*l.cg_mac};
+  InKeywords([&] { Sweep(*file, request, sink); });
 }
 
 }  // namespace flightsim::python

@@ -57,7 +57,8 @@ def test_step_compare_prints_the_largest_differences_of_the_cli_csv():
         # the CSV's 10-digit rounding (1e-6 m of the altitude's 12192 m, 1e-11 rad of theta) is
         # far below that for these differences (>= 0.03 rad, 100 m) and excursions.
         assert float(largest) == pytest.approx(max(diffs), rel=5e-6), name
-        assert float(t) == float(rows[diffs.index(max(diffs))]["t"]), name
+        # The time, printed to 0.01 s (%.2f), of the CSV's row of the largest difference.
+        assert float(t) == pytest.approx(float(rows[diffs.index(max(diffs))]["t"]), abs=0.005), name
         assert float(excursion) == pytest.approx(max(abs(v - signal[0]) for v in signal),
                                                  rel=5e-6), name
 

@@ -102,9 +102,10 @@ def test_a_loop_is_loop_json_and_python_controls_margins(name, control, output, 
     loop = op.loop(control, output, kp=kp, ki=ki, kd=kd, actuator_lag=lag,
                    reference=math.radians(1))  # the command line's --reference 1 (deg)
     L = loop.pop("open_loop_system")
+    closed = dict(loop["closed_loop"])
+    poles = [dict(p, mode=m) for p, m in zip(re_im(closed.pop("poles")), closed.pop("modes"))]
     actual = dict(loop, open_loop=dict(loop["open_loop"], poles=re_im(loop["open_loop"]["poles"])),
-                  closed_loop=dict(loop["closed_loop"],
-                                   poles=re_im(loop["closed_loop"]["poles"])))
+                  closed_loop=dict(poles=poles, **closed))
     assert_json_equal(actual, expected)
 
     import control as ct
@@ -158,3 +159,23 @@ def test_a_loop_names_the_measured_signal_once():
         op.loop("elevator", output="theta", measure={"q": 1}, kp=-1)
     combined = op.loop("elevator", measure={"q": 1, "theta": 0.5}, kp=-1)
     assert combined["closed_loop"]["stable"]
+
+
+def test_derivative_on_the_measurement_is_the_cli_s_and_keeps_the_poles():
+    # The Cessna pitch loop: with the derivative on the measurement only G_yr changes
+    # (the poles and margins are those of the loop on the error, to the printed digits).
+    op = point("cessna172.yaml")
+    flags = ("--input", "elevator", "--output", "theta", "--pid", "-2,-0.5,-0.3")
+    on_error = op.loop("elevator", "theta", kp=-2, ki=-0.5, kd=-0.3, reference=math.radians(1))
+    loop = op.loop("elevator", "theta", kp=-2, ki=-0.5, kd=-0.3, reference=math.radians(1),
+                   derivative_on="measurement")
+    expected = cli_json("loop", DATA / "cessna172.yaml", *flags, "--derivative-on", "measurement")
+    assert loop["design"]["derivative_on"] == expected["design"]["derivative_on"] == "measurement"
+    assert loop["closed_loop"]["modes"] == [p["mode"] for p in expected["closed_loop"]["poles"]]
+    assert loop["closed_loop"]["step"]["rise_time"] == pytest.approx(
+        expected["closed_loop"]["step"]["rise_time"], rel=1e-9)
+    assert np.allclose(np.sort_complex(loop["closed_loop"]["poles"]),
+                       np.sort_complex(on_error["closed_loop"]["poles"]), rtol=1e-12, atol=0)
+    assert loop["closed_loop"]["step"]["rise_time"] != on_error["closed_loop"]["step"]["rise_time"]
+    with pytest.raises(flightsim.InputError, match="derivative_on"):
+        op.loop("elevator", "theta", kp=-2, derivative_on="the error")
