@@ -15,7 +15,8 @@ set(FUZZ_LOADER_SOURCES
   ${PROJECT_SOURCE_DIR}/src/aircraft_schema.cpp ${PROJECT_SOURCE_DIR}/src/aircraft_tree.cpp
   ${PROJECT_SOURCE_DIR}/src/aircraft_read.cpp ${PROJECT_SOURCE_DIR}/src/aircraft_resolve.cpp
   ${PROJECT_SOURCE_DIR}/src/aircraft_daveml.cpp ${PROJECT_SOURCE_DIR}/src/daveml.cpp
-  ${PROJECT_SOURCE_DIR}/src/daveml_units.cpp ${PROJECT_SOURCE_DIR}/src/daveml_check.cpp)
+  ${PROJECT_SOURCE_DIR}/src/daveml_units.cpp ${PROJECT_SOURCE_DIR}/src/daveml_check.cpp
+  ${PROJECT_SOURCE_DIR}/src/aircraft_tables.cpp)
 set(FUZZ_LOADER_NEEDS
   ${PROJECT_SOURCE_DIR}/src/configuration.cpp ${PROJECT_SOURCE_DIR}/src/derivatives.cpp)
 add_executable(fuzz_aircraft_file fuzz_aircraft_file.cpp ${FUZZ_LOADER_SOURCES}
