@@ -21,6 +21,7 @@
 #include "flightsim/output_signals.hpp"
 #include "flightsim/root_locus.hpp"
 #include "linear_block.hpp"
+#include "loop_json.hpp"
 #include "loop_locus.hpp"
 #include "loop_spec.hpp"
 #include "output_file.hpp"
@@ -254,15 +255,7 @@ void WriteJson(const Options& o, const LoopAnalysis& a, const LoopPlant& plant,
   json.Field("kp", o.design.kp).Field("ki", o.design.ki).Field("kd", o.design.kd).EndObject();
   const StabilityMargins& m = a.margins;
   json.Key("open_loop").BeginObject();
-  json.Field("gain_margin_db",
-             m.gain_margin ? std::optional<double>(m.gain_margin->gain_margin_db) : std::nullopt);
-  json.Field("phase_crossover",
-             m.gain_margin ? std::optional<double>(m.gain_margin->frequency) : std::nullopt);
-  json.Field("phase_margin_deg", m.phase_margin
-                                     ? std::optional<double>(m.phase_margin->phase_margin_deg)
-                                     : std::nullopt);
-  json.Field("gain_crossover",
-             m.phase_margin ? std::optional<double>(m.phase_margin->frequency) : std::nullopt);
+  WriteHeadlineMargins(json, m);
   json.Key("phase_crossovers").BeginArray();
   for (const PhaseCrossover& p : m.phase_crossovers)
     json.BeginObject()

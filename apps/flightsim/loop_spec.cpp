@@ -13,6 +13,7 @@
 #include "flightsim/analysis.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/loop_spec.hpp"
+#include "loop_json.hpp"
 #include "output_file.hpp"
 #include "response.hpp"
 
@@ -145,15 +146,7 @@ void WriteJson(const std::string& aircraft, const OperatingPoint& op, const Loop
   for (const SpecLoopMargins& l : a.loops) {
     const StabilityMargins& m = l.margins;
     json.BeginObject().Field("at", l.name);
-    json.Field("gain_margin_db",
-               m.gain_margin ? std::optional<double>(m.gain_margin->gain_margin_db) : std::nullopt);
-    json.Field("phase_crossover",
-               m.gain_margin ? std::optional<double>(m.gain_margin->frequency) : std::nullopt);
-    json.Field("phase_margin_deg", m.phase_margin
-                                       ? std::optional<double>(m.phase_margin->phase_margin_deg)
-                                       : std::nullopt);
-    json.Field("gain_crossover",
-               m.phase_margin ? std::optional<double>(m.phase_margin->frequency) : std::nullopt);
+    WriteHeadlineMargins(json, m);
     json.EndObject();
   }
   json.EndArray();
