@@ -40,5 +40,21 @@ TEST(FlagVocabulary, EveryRefusedFieldNamesItsFlag) {
   }
 }
 
+// --units (the tables' units) is listed by every command whose table prints a dimensional value
+// (a length, a speed, a force, a mass), and by no other: check's errors are in the DAVE-ML file's
+// own units.
+TEST(FlagVocabulary, UnitsWhereATablePrintsADimensionalValue) {
+  for (const char* command : {"trim", "linearize", "derivs", "modes", "sweep", "step", "impulse",
+                              "doublet", "sim", "cg-sweep", "tf", "freq", "loop"}) {
+    const CliResult help = RunCli(std::string(command) + " --help");
+    EXPECT_EQ(help.status, 0) << command;
+    EXPECT_NE(help.out.find("--units"), std::string::npos) << command << "\n" << help.out;
+  }
+  const CliResult check = RunCli("check --help");
+  EXPECT_EQ(check.status, 0);
+  EXPECT_NE(check.out.find("--json"), std::string::npos) << check.out;
+  EXPECT_EQ(check.out.find("--units"), std::string::npos) << check.out;
+}
+
 }  // namespace
 }  // namespace flightsim::testing

@@ -65,9 +65,6 @@ TEST(TableConsistency, LinearizeWritesItsFilesWithCsvDir) {
   const CliResult help = RunCli("linearize --help");
   EXPECT_NE(help.out.find("--csv-dir"), std::string::npos) << help.out;
   EXPECT_EQ(help.out.find("--csv "), std::string::npos) << help.out;
-  // --units is only where every table converts.
-  EXPECT_EQ(help.out.find("--units"), std::string::npos) << help.out;
-  EXPECT_NE(RunCli("trim --help").out.find("--units"), std::string::npos);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include "cli_runner.hpp"
 #include "fixtures.hpp"
+#include "table_units_check.hpp"
 #include "units.hpp"
 
 namespace flightsim::testing {
@@ -21,9 +22,6 @@ namespace {
 using cli::InTableUnits;
 using cli::SetTableUnits;
 using cli::UnitSystem;
-
-constexpr double kFt = 0.3048, kKt = 1852.0 / 3600.0, kLbf = 0.45359237 * 9.80665;
-constexpr double kSlug = kLbf / kFt;
 
 // SI per imperial unit, by the imperial unit the table prints.
 const std::map<std::string, double>& Factors() {
@@ -44,24 +42,6 @@ const std::map<std::string, double>& Factors() {
   return f;
 }
 
-// Half a unit of the last digit of a number as printed ("12.50": 0.005; "1.5e+03": 50).
-double HalfLastDigit(const std::string& printed) {
-  const std::size_t e = printed.find_first_of("eE");
-  const std::string mantissa = printed.substr(0, e);
-  const std::size_t dot = mantissa.find('.');
-  const int decimals = dot == std::string::npos ? 0 : static_cast<int>(mantissa.size() - dot - 1);
-  const int exponent = e == std::string::npos ? 0 : std::stoi(printed.substr(e + 1));
-  return 0.5 * std::pow(10.0, exponent - decimals);
-}
-
-// The imperial print `imperial` is the SI print `si` divided by `factor`, within the rounding
-// of both prints (half a last digit each, the SI one carried through the factor).
-void ExpectConverted(const std::string& si, const std::string& imperial, double factor,
-                     const std::string& what) {
-  const double tolerance = HalfLastDigit(imperial) + HalfLastDigit(si) / factor;
-  EXPECT_NEAR(std::stod(imperial), std::stod(si) / factor, tolerance * (1 + 1e-9)) << what;
-}
-
 TEST(TableUnits, ConvertsCompoundUnitsByTheExactDefinitions) {
   SetTableUnits(UnitSystem::kImperial);
   const cli::Shown inertia = InTableUnits(1.0, "kg m^2");
@@ -80,21 +60,6 @@ TEST(TableUnits, ConvertsCompoundUnitsByTheExactDefinitions) {
   EXPECT_EQ(angle.unit, "deg");
   EXPECT_EQ(angle.value, 3.0);
   EXPECT_EQ(InTableUnits(5.0, "m").unit, "m");  // back to SI
-}
-
-// The same line of two prints, by its first word(s).
-std::string Line(const std::string& text, const std::string& start) {
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind(start, 0) == 0) return line;
-  ADD_FAILURE() << "no line starting '" << start << "' in\n" << text;
-  return "";
-}
-
-CliResult Ok(const std::string& args) {
-  const CliResult r = RunCli(args);
-  EXPECT_EQ(r.status, 0) << args << "\n" << r.err;
-  return r;
 }
 
 // trim (and every command printing the condition and the trim: modes, derivs): altitude,
@@ -200,8 +165,8 @@ TEST(TableUnitsCli, ModesFreeResponse) {
 
 TEST(TableUnitsCli, OnlyWhereEveryTableConverts) {
   ExpectCliError("trim " + DataFile("navion.yaml") + " --units metric", 1, "--units");
-  // tf, freq, loop and the time responses print SI tables: the flag is not theirs.
-  ExpectCliError("freq " + DataFile("navion.yaml") + " --units imperial", 1, "--units");
+  // check's table is in the DAVE-ML file's own units: the flag is not its.
+  ExpectCliError("check " + DataFile("F16_aero.dml") + " --units imperial", 1, "--units");
 }
 
 }  // namespace

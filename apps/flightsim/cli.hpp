@@ -15,7 +15,8 @@
 
 namespace CLI {
 class App;
-}
+class Option;
+}  // namespace CLI
 
 namespace flightsim::cli {
 
@@ -34,8 +35,8 @@ struct CommonOptions {
 void AddCommonOptions(CLI::App* command, CommonOptions& options);
 
 // Adds --units si|imperial (the tables' units, units.hpp's SetTableUnits) to a command whose
-// every table converts its values (InTableUnits).
-void AddUnitsOption(CLI::App* command);
+// every table converts its values (InTableUnits); returns it (for the loop's excludes).
+CLI::Option* AddUnitsOption(CLI::App* command);
 
 struct Case {
   Aircraft aircraft;

@@ -18,14 +18,15 @@
 
 namespace flightsim::cli {
 
-void AddUnitsOption(CLI::App* cmd) {
-  cmd->add_option_function<std::string>(
-         "--units",
-         [](const std::string& units) {
-           SetTableUnits(units == "imperial" ? UnitSystem::kImperial : UnitSystem::kSi);
-         },
-         "Units of the tables: si (default) or imperial (ft, kt, lbf, slug, slug ft^2; JSON and "
-         "CSV stay SI)")
+CLI::Option* AddUnitsOption(CLI::App* cmd) {
+  return cmd
+      ->add_option_function<std::string>(
+          "--units",
+          [](const std::string& units) {
+            SetTableUnits(units == "imperial" ? UnitSystem::kImperial : UnitSystem::kSi);
+          },
+          "Units of the tables: si (default) or imperial (ft, ft/s, kt, lbf, slug, slug ft^2; JSON "
+          "and CSV stay SI)")
       ->check(CLI::IsMember({"si", "imperial"}));
 }
 

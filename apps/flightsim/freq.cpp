@@ -17,14 +17,33 @@
 #include "output_file.hpp"
 #include "plot.hpp"
 #include "plot_charts.hpp"
+#include "units.hpp"
 
 namespace flightsim::cli {
 namespace {
 
-std::string Text(const LinearCase& lc, const TransferFunction& tf, const BodeData& bode,
-                 const BodeFigures& fig) {
+// The frequency response of one block (in the table units: BlockInTableUnits), its table.
+struct Response {
+  StateSpace block;
+  TransferFunction tf;
+  HessenbergRealization h;
+  BodeData bode;
+  BodeFigures figures;
+};
+
+Response ResponseOf(const StateSpace& block, const std::vector<double>& grid) {
+  Response r{block, ComputeTransferFunction(block), MakeHessenbergRealization(block), {}, {}};
+  r.bode = Bode(r.h, r.tf, grid);
+  r.figures = ComputeBodeFigures(r.h, r.tf, r.bode);
+  return r;
+}
+
+std::string Text(const LinearCase& lc, const Response& r) {
+  const TransferFunction& tf = r.tf;
+  const BodeData& bode = r.bode;
+  const BodeFigures& fig = r.figures;
   std::string s = lc.c.aircraft.name + "\n" + lc.reference_text;
-  s += fmt::format("frequency response {}, {} points {:.4g}..{:.4g} rad/s\n", BlockText(lc.block),
+  s += fmt::format("frequency response {}, {} points {:.4g}..{:.4g} rad/s\n", BlockText(r.block),
                    bode.frequency.size(), bode.frequency.front(), bode.frequency.back());
   s += tf.dc_gain ? fmt::format("  DC gain            {:.6g} ({:.2f} dB)\n", *tf.dc_gain,
                                 20 * std::log10(std::abs(*tf.dc_gain)))
@@ -87,8 +106,8 @@ void WriteJson(const LinearCase& lc, const BodeData& bode, const BodeFigures& fi
   std::cout << json.str() << "\n";
 }
 
-void DrawBode(const LinearCase& lc, const BodeData& bode, const StabilityMargins& margins,
-              const std::string& path) {
+void DrawBode(const LinearCase& lc, const StateSpace& block, const BodeData& bode,
+              const StabilityMargins& margins, const std::string& path) {
   PlotPanel magnitude{"magnitude |G(iω)| (dB)",
                       "ω (rad/s)",
                       "|G(iω)| (dB)",
@@ -101,7 +120,7 @@ void DrawBode(const LinearCase& lc, const BodeData& bode, const StabilityMargins
                   {{"arg G(iω)", bode.frequency, bode.phase_deg}}};
   phase.y_tic = PhaseTicStep(bode.phase_deg);
   MarkBodeMargins(bode, margins, magnitude, phase);
-  Plot plot{lc.c.aircraft.name + ": Bode, " + BlockText(lc.block), {magnitude, phase}, 1};
+  Plot plot{lc.c.aircraft.name + ": Bode, " + BlockText(block), {magnitude, phase}, 1};
   plot.condition = PlotConditionText(lc.condition.altitude, lc.condition.speed, lc.condition.mach);
   DrawPlot(plot, path);
 }
@@ -124,6 +143,7 @@ void AddFreqCommand(CLI::App& app) {
   AddCommonOptions(cmd, opts->common);
   AddTrimOptions(cmd, opts->trim);
   AddBlockOptions(cmd, opts->block);
+  AddUnitsOption(cmd);
   cmd->add_option("--wmin", opts->w_min, "Lowest frequency, rad/s")->capture_default_str();
   cmd->add_option("--wmax", opts->w_max, "Highest frequency, rad/s")->capture_default_str();
   cmd->add_option("--points", opts->points, "Frequencies, evenly spaced in log w")
@@ -136,18 +156,19 @@ void AddFreqCommand(CLI::App& app) {
       throw InputError("--csv -: writes on stdout, which --json needs alone; give --csv FILE");
     const std::vector<double> grid = LogSpace(opts->w_min, opts->w_max, opts->points);
     const LinearCase lc = LoadLinearCase(opts->common, opts->trim, opts->block);
-    const TransferFunction tf = ComputeTransferFunction(lc.block);
-    const HessenbergRealization h = MakeHessenbergRealization(lc.block);
-    const BodeData bode = Bode(h, tf, grid);
-    const BodeFigures fig = ComputeBodeFigures(h, tf, bode);
-    if (!opts->csv.empty()) WriteFileAtomically(opts->csv, Csv(bode));
+    // The CSV and JSON in SI; the table and the plot in the table units (--units).
+    const Response si = ResponseOf(lc.block, grid);
+    const StateSpace shown_block = BlockInTableUnits(lc.block);
+    const Response shown = TableUnits() == UnitSystem::kSi ? si : ResponseOf(shown_block, grid);
+    if (!opts->csv.empty()) WriteFileAtomically(opts->csv, Csv(si.bode));
     if (!opts->plot.empty())
-      DrawBode(lc, Bode(h, tf, PlotFrequencies(opts->w_min, opts->w_max, opts->points)),
-               ComputeMargins(h, tf), opts->plot);
+      DrawBode(lc, shown.block,
+               Bode(shown.h, shown.tf, PlotFrequencies(opts->w_min, opts->w_max, opts->points)),
+               ComputeMargins(shown.h, shown.tf), opts->plot);
     if (opts->common.json)
-      WriteJson(lc, bode, fig);
+      WriteJson(lc, si.bode, si.figures);
     else if (opts->csv != "-")
-      std::cout << Text(lc, tf, bode, fig);
+      std::cout << Text(lc, shown);
   });
 }
 

@@ -9,6 +9,7 @@
 #include "flightsim/linearize.hpp"
 #include "flightsim/output_signals.hpp"
 #include "flightsim/state_space.hpp"
+#include "units.hpp"
 
 namespace flightsim::cli {
 
@@ -103,9 +104,21 @@ std::string SignalUnit(const std::string& s) {
 }
 }  // namespace
 
+Shown SignalInTableUnits(double si, const std::string& signal) {
+  return InTableUnits(si, SignalUnit(signal), ImperialSpeed::kFootPerSecond);
+}
+
+StateSpace BlockInTableUnits(const StateSpace& b) {
+  StateSpace shown = b;
+  const double factor = SignalInTableUnits(1.0, b.output).value;
+  shown.C *= factor;
+  shown.D *= factor;
+  return shown;
+}
+
 std::string BlockText(const StateSpace& b) {
-  return fmt::format("{} / {} ({} per {})", b.output, b.input, SignalUnit(b.output),
-                     SignalUnit(b.input));
+  return fmt::format("{} / {} ({} per {})", b.output, b.input,
+                     SignalInTableUnits(0.0, b.output).unit, SignalUnit(b.input));
 }
 
 }  // namespace flightsim::cli

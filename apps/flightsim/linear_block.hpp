@@ -10,6 +10,7 @@
 #include "cli.hpp"
 #include "flightsim/linear_model.hpp"
 #include "flightsim/state_space.hpp"
+#include "units.hpp"
 
 namespace flightsim::cli {
 
@@ -50,7 +51,16 @@ StateSpace OutputSignalBlockAt(const Case& c, const OperatingPoint& op, const st
 // --json owns stdout: with --plot - (the terminal picture on stdout) it is an InputError.
 void RequireJsonAloneOnStdout(const CommonOptions& common, const std::string& plot_path);
 
-// Units of a signal and of a control, and "output / input" with the units of the gain.
+// A value of `signal` (u, altitude, nz, a control: SI, rad) in the table units (--units):
+// lengths in ft, speeds in ft/s, ay in ft/s^2 in imperial; g, rad and rad/s as they are.
+Shown SignalInTableUnits(double si, const std::string& signal);
+
+// `block` with its output in the table units (C and D scaled; the inputs are rad or throttle):
+// its gains, numerator, magnitudes and step values are the SI ones converted.
+StateSpace BlockInTableUnits(const StateSpace& block);
+
+// Units of a signal (in the table units) and of a control, and "output / input" with the units
+// of the gain.
 std::string BlockText(const StateSpace& block);
 
 }  // namespace flightsim::cli

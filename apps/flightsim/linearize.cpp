@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -19,6 +20,7 @@
 #include "flightsim/output_signals.hpp"
 #include "output_file.hpp"
 #include "round_off.hpp"
+#include "units.hpp"
 
 namespace flightsim::cli {
 namespace {
@@ -37,25 +39,36 @@ struct NamedMatrix {
   bool input_columns = false;
 };
 
-std::string ColumnLabel(const NamedMatrix& m, int j) {
-  const int k = m.cols[j];
-  return m.input_columns ? fmt::format("{} [{}]", kControlNames[k], kControlUnits[k])
-                         : fmt::format("{} [{}]", kStateNames[k], kStateUnits[k]);
+// A state's or an input's unit in the table (--units: x, y, z in ft, u, v, w in ft/s) and one
+// SI unit of it in that unit.
+Shown TableUnitOf(int index, bool input) {
+  return InTableUnits(1.0, input ? kControlUnits[index] : kStateUnits[index],
+                      ImperialSpeed::kFootPerSecond);
 }
 
 std::string MatrixText(const NamedMatrix& m) {
+  // Entry (i, j) is d(row i)/dt per column j: in the table units it is multiplied by row i's
+  // factor and divided by column j's.
+  std::vector<Shown> rows, cols;
+  for (int k : m.rows) rows.push_back(TableUnitOf(k, false));
+  for (int k : m.cols) cols.push_back(TableUnitOf(k, m.input_columns));
   std::string s = m.title + "\n" + fmt::format("  {:<16}", "d/dt of");
-  for (size_t j = 0; j < m.cols.size(); ++j) s += fmt::format(" {:>15}", ColumnLabel(m, j));
+  for (size_t j = 0; j < m.cols.size(); ++j)
+    s += fmt::format(
+        " {:>15}",
+        fmt::format("{} [{}]", m.input_columns ? kControlNames[m.cols[j]] : kStateNames[m.cols[j]],
+                    cols[j].unit));
   s += "\n";
   for (size_t i = 0; i < m.rows.size(); ++i) {
-    s += fmt::format("  {:<16}",
-                     fmt::format("{} [{}]", kStateNames[m.rows[i]], kStateUnits[m.rows[i]]));
+    s += fmt::format("  {:<16}", fmt::format("{} [{}]", kStateNames[m.rows[i]], rows[i].unit));
+    std::vector<double> row;
+    for (size_t j = 0; j < m.cols.size(); ++j)
+      row.push_back(m.M(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) *
+                    rows[i].value / cols[j].value);
     // Round-off prints as 0: an entry below 1e-12 of the row's largest.
-    const double scale = m.M.row(static_cast<Eigen::Index>(i)).cwiseAbs().maxCoeff();
-    for (size_t j = 0; j < m.cols.size(); ++j) {
-      const double v = m.M(i, j);
-      s += fmt::format(" {:>15.5e}", WithoutRoundOff(v, scale));
-    }
+    double scale = 0;
+    for (double v : row) scale = std::max(scale, std::abs(v));
+    for (double v : row) s += fmt::format(" {:>15.5e}", WithoutRoundOff(v, scale));
     s += "\n";
   }
   return s;
@@ -161,6 +174,7 @@ void AddLinearizeCommand(CLI::App& app) {
       "linearize", "A and B at trim, full and decoupled, in stability or body axes");
   AddCommonOptions(cmd, opts->common);
   AddTrimOptions(cmd, opts->trim);
+  AddUnitsOption(cmd);
   cmd->add_option("--axes", opts->axes, "Axes of the perturbations: stability (default) or body")
       ->check(CLI::IsMember({"stability", "body"}));
   cmd->add_option("--csv-dir", opts->csv_dir,
@@ -217,6 +231,8 @@ void AddLinearizeCommand(CLI::App& app) {
                    : "model      analytic, from the file's stability derivatives (no trim)\n";
     out += fmt::format("axes       {}; A in (row unit)/s per (column unit), B per input unit\n",
                        opts->axes);
+    if (TableUnits() == UnitSystem::kImperial)
+      out += "units      imperial: x, y, z in ft, u, v, w in ft/s; the entries converted\n";
     // At a coupled trim (bank, turn, sideslip) the separate blocks are not the aircraft's
     // dynamics: the table prints the full model only, and says why (modes refuses them).
     const double coupling = LongitudinalLateralCoupling(model);

@@ -29,6 +29,7 @@
 #include "plot_charts.hpp"
 #include "range.hpp"
 #include "response.hpp"
+#include "units.hpp"
 
 namespace flightsim::cli {
 namespace {
@@ -92,6 +93,13 @@ Unit UnitOf(const Measure& m) {
   if (s == "altitude") return {1.0, "m"};
   if (s == "ay") return {1.0, "m/s^2"};
   return {1.0 / kDegToRad, IsRate(s) ? "deg/s" : "deg"};
+}
+
+// The measured signal's unit in the tables and plots (--units imperial: ft, ft/s, ft/s^2; deg
+// and g as they are): scale from SI and name. The typed --reference stays in UnitOf's unit.
+Unit InTable(const Unit& u) {
+  const Shown shown = InTableUnits(u.scale, u.name, ImperialSpeed::kFootPerSecond);
+  return {shown.value, shown.unit};
 }
 
 std::string ActionName(LoopAction a) {
@@ -321,7 +329,8 @@ void WriteJson(const Options& o, const LoopAnalysis& a, const LoopPlant& plant,
 }
 
 void WriteTable(const Options& o, const Case& c, const LoopAnalysis& a, const LoopPlant& plant,
-                const ClosedLoopStep* step, const Regulator* regulator, const Unit& unit) {
+                const ClosedLoopStep* step, const Regulator* regulator, const Unit& typed) {
+  const Unit unit = InTable(typed);
   std::string s = c.aircraft.name + "\n";
   s += fmt::format(
       "loop       {} -> {}, {} feedback, J(s) = KI/s + KP + KD s/(tau_d s + 1): KP {:g}, KI {:g}, "
@@ -367,11 +376,12 @@ void WriteTable(const Options& o, const Case& c, const LoopAnalysis& a, const Lo
       s += fmt::format("  {:<24}", a.closed_loop_modes[i]) + Pole(a.closed_loop_poles[i]) + "\n";
   if (regulator) {
     const Regulator& g = *regulator;
+    const Shown amplitude = InTableUnits(g.amplitude, g.unit, ImperialSpeed::kFootPerSecond);
     s += fmt::format("disturbance  {} {:g} {} step, no reference (linear)\n",
                      g.kind == "gust"    ? "gust " + plant.gust
                      : g.kind == "noise" ? "sensor bias"
                                          : o.input,
-                     g.amplitude, g.unit);
+                     amplitude.value, amplitude.unit);
     const std::string& y = plant.block.output;
     s += "  closed loop  " +
          (g.closed.figures ? RegulatorText(*g.closed.figures, y, unit)
@@ -385,7 +395,9 @@ void WriteTable(const Options& o, const Case& c, const LoopAnalysis& a, const Lo
     std::cout << s;
     return;
   }
-  s += fmt::format("step       reference {:g} {} (linear closed loop)\n", o.reference, unit.name);
+  s += fmt::format("step       reference {:g} {} (linear closed loop)\n",
+                   InTableUnits(o.reference, typed.name, ImperialSpeed::kFootPerSecond).value,
+                   unit.name);
   if (step->figures) {
     const StepFigures& f = *step->figures;
     s +=
@@ -399,12 +411,13 @@ void WriteTable(const Options& o, const Case& c, const LoopAnalysis& a, const Lo
 }
 
 void RunNonlinear(const Options& o, const Case& c, const TrimResult& trim, const Measure& measure,
-                  const Unit& unit) {
+                  const Unit& typed) {
+  const Unit unit = InTable(typed);
   SimulationOptions sim;
   sim.duration = o.duration;
   sim.rate = o.rate;
   const ClosedLoopRun run = SimulateClosedLoop(c.aircraft, trim, o.input, measure, o.design,
-                                               o.reference / unit.scale, sim);
+                                               o.reference / typed.scale, sim);
   std::vector<double> saturated;
   for (bool b : run.saturated) saturated.push_back(b ? 1.0 : 0.0);
   if (!o.csv.empty())
@@ -445,7 +458,7 @@ void RunNonlinear(const Options& o, const Case& c, const TrimResult& trim, const
   if (o.common.json) {
     JsonWriter json;
     json.BeginObject().Field("input", o.input).Field("model", "nonlinear");
-    json.Field("duration", run.simulation.t_end).Field("reference", o.reference / unit.scale);
+    json.Field("duration", run.simulation.t_end).Field("reference", o.reference / typed.scale);
     json.Field("final_measured", run.measured[last]);
     double peak = 0;
     for (double v : run.measured) peak = std::abs(v) > std::abs(peak) ? v : peak;
@@ -461,8 +474,9 @@ void RunNonlinear(const Options& o, const Case& c, const TrimResult& trim, const
     std::cout << fmt::format(
         "nonlinear  closed loop {:g} s from trim, reference {:g} {}: final y {:.4f} {}, "
         "{} of {} samples at a control limit\n",
-        run.simulation.t_end, o.reference, unit.name, run.measured[last] * unit.scale, unit.name,
-        n_sat, t.size());
+        run.simulation.t_end,
+        InTableUnits(o.reference, typed.name, ImperialSpeed::kFootPerSecond).value, unit.name,
+        run.measured[last] * unit.scale, unit.name, n_sat, t.size());
   }
   if (run.simulation.stop_reason)
     throw NoSolutionError(
@@ -518,8 +532,11 @@ void AddLoopCommand(CLI::App& app) {
                       "KP,KI,KD: J(s) = KI/s + KP + KD s/(tau_d s + 1), SI per rad of error")
           ->delimiter(',')
           ->expected(3);
+  // The --spec and --locus tables print no dimensional value in a unit --units would change.
+  CLI::Option* units = AddUnitsOption(cmd);
   cmd->add_option("--spec", o->spec,
                   "General loop of a spec file (docs/cli/loop-spec.md) instead of --input/--pid")
+      ->excludes(units)
       ->excludes(input)
       ->excludes(pid)
       ->excludes(out)
@@ -570,7 +587,7 @@ void AddLoopCommand(CLI::App& app) {
       "--nonlinear", o->nonlinear,
       "Simulate the nonlinear closed loop from trim (CVODE, control limits, anti-windup)");
   nonlinear->excludes(disturbance);
-  locus->excludes(nonlinear)->excludes(disturbance)->excludes(reference);
+  locus->excludes(nonlinear)->excludes(disturbance)->excludes(reference)->excludes(units);
   cmd->add_option("--duration", o->duration, "Nonlinear run, s (default 30)");
   cmd->add_option("--rate", o->rate, "Nonlinear output samples per second, Hz (default 20)");
   cmd->callback([o] {
@@ -584,7 +601,7 @@ void AddLoopCommand(CLI::App& app) {
       throw InputError("--output or --measure: name the measured signal");
     o->design.kp = o->pid[0], o->design.ki = o->pid[1], o->design.kd = o->pid[2];
     const Measure measure = ParseMeasure(*o);
-    const Unit unit = UnitOf(measure);
+    const auto unit = UnitOf(measure);  // loop.cpp's Unit, not units.hpp's
     const Case c = LoadCase(o->common, o->trim);
     const OperatingPoint op = OperatingPointOf(c, o->trim);
     if (o->nonlinear && !op.trim)
@@ -625,12 +642,12 @@ void AddLoopCommand(CLI::App& app) {
                                                          LogSpace(o->wmin, o->wmax, o->points));
     if (!o->csv.empty()) WriteFileAtomically(o->csv, NyquistCsv(data));
     if (!o->plot.empty())
-      DrawPlot(FrequencyPlot(
-                   c.aircraft.name + ": " + plant.block.output + " -> " + o->input,
-                   OpenLoopFrequencyData(a.open_loop_hessenberg, a.open_loop_tf,
-                                         PlotFrequencies(o->wmin, o->wmax, o->points)),
-                   a.margins,
-                   TimePanel(step ? &*step : nullptr, regulator ? &*regulator : nullptr, unit)),
+      DrawPlot(FrequencyPlot(c.aircraft.name + ": " + plant.block.output + " -> " + o->input,
+                             OpenLoopFrequencyData(a.open_loop_hessenberg, a.open_loop_tf,
+                                                   PlotFrequencies(o->wmin, o->wmax, o->points)),
+                             a.margins,
+                             TimePanel(step ? &*step : nullptr, regulator ? &*regulator : nullptr,
+                                       InTable(unit))),
                o->plot);
     const ClosedLoopStep* step_ptr = step ? &*step : nullptr;
     const Regulator* regulator_ptr = regulator ? &*regulator : nullptr;

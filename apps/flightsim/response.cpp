@@ -23,6 +23,7 @@
 #include "flightsim/trim.hpp"
 #include "output_file.hpp"
 #include "plot.hpp"
+#include "units.hpp"
 
 namespace flightsim::cli {
 namespace {
@@ -77,8 +78,15 @@ std::vector<CsvColumn> OutputColumns(const Case& c, const TrimResult& start,
 // Display scale and unit of each signal in the summary and the plot.
 struct Display {
   double scale;
-  const char* unit;
+  std::string unit;
 };
+// A dimensional signal in the table units (--units): in imperial the airspeed V in kt, as trim
+// prints it and as a pilot reads it; the velocity components u, v, w in ft/s, as the linear
+// model's states (linearize, tf); altitude and x, y, z in ft.
+Display InTable(const char* si_unit, ImperialSpeed speed = ImperialSpeed::kKnot) {
+  const Shown shown = InTableUnits(1.0, si_unit, speed);
+  return {shown.value, shown.unit};
+}
 Display DisplayOf(int signal) {
   if (signal >= kP && signal <= kR) return {1 / kDegToRad, "deg/s"};
   if ((signal >= kPhi && signal <= kPsi) || signal == kResponseAlpha || signal == kResponseBeta)
@@ -86,9 +94,9 @@ Display DisplayOf(int signal) {
   if (signal >= kResponseControls && signal != kResponseControls + kThrottle)
     return {1 / kDegToRad, "deg"};
   if (signal == kResponseControls + kThrottle) return {1, ""};
-  if (signal >= kU && signal <= kW) return {1, "m/s"};
-  if (signal == kResponseAirspeed) return {1, "m/s"};
-  return {1, "m"};
+  if (signal >= kU && signal <= kW) return InTable("m/s", ImperialSpeed::kFootPerSecond);
+  if (signal == kResponseAirspeed) return InTable("m/s");
+  return InTable("m");
 }
 
 std::vector<int> MainSignals(bool lateral) {
@@ -239,10 +247,10 @@ std::string Summary(const Case& c, const TrimResult& trim, const ResponseInput& 
   if (const std::optional<std::string> stop = StopMessage(runs)) s += "stopped    " + *stop + "\n";
   const ResponseSignalVector fin = ResponseSignalsAt(r, last);
   s += fmt::format(
-      "final      t {:.2f} s, V {:.3f} m/s, alpha {:.4f} deg, theta {:.4f} deg, "
-      "altitude {:.2f} m{}\n",
-      r.trajectory.t[last], fin[kResponseAirspeed], fin[kResponseAlpha] / kDegToRad,
-      fin[kTheta] / kDegToRad, fin[kResponseAltitude], runs.Both() ? " (nonlinear)" : "");
+      "final      t {:.2f} s, V {}, alpha {:.4f} deg, theta {:.4f} deg, altitude {}{}\n",
+      r.trajectory.t[last], TableValue(fin[kResponseAirspeed], "m/s", 3),
+      fin[kResponseAlpha] / kDegToRad, fin[kTheta] / kDegToRad,
+      TableValue(fin[kResponseAltitude], "m", 2), runs.Both() ? " (nonlinear)" : "");
   s += fmt::format("  {:<10} {:>14} {:>14} {:>14}\n", "", "min", "max", "final");
   for (int i : ShownSignals()) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -342,8 +350,8 @@ PlotName PlotNameOf(int signal) {
   }
 }
 
-std::string WithUnit(const std::string& text, const char* unit) {
-  return *unit ? text + " (" + unit + ")" : text;
+std::string WithUnit(const std::string& text, const std::string& unit) {
+  return unit.empty() ? text : text + " (" + unit + ")";
 }
 
 // One quantity of the input history from t = 0 to `t_end`: the trim, then the history's own
@@ -473,6 +481,7 @@ std::string ResponseCsv(const SimulationResult& r, const std::vector<CsvColumn>&
 void AddResponseOptions(CLI::App* cmd, ResponseOptions& o) {
   AddCommonOptions(cmd, o.common);
   AddTrimOptions(cmd, o.trim);
+  AddUnitsOption(cmd);
   cmd->add_option("--duration", o.duration, "Simulated time, s");
   cmd->add_option("--rate", o.rate,
                   "Output samples per second, Hz (default: 20 in the fastest mode's time "

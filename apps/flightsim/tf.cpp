@@ -56,9 +56,20 @@ void WriteComplexJson(JsonWriter& json, Complex z) {
   json.BeginObject().Field("re", z.real()).Field("im", z.imag()).EndObject();
 }
 
-std::string Text(const LinearCase& lc, const TransferFunction& tf, bool residues) {
+// `tf` with its output multiplied by `factor` (the table units': BlockInTableUnits): the
+// numerator and the gains scaled, the poles and zeros the same.
+TransferFunction Scaled(TransferFunction tf, double factor) {
+  for (double& c : tf.numerator) c *= factor;
+  tf.gain *= factor;
+  if (tf.dc_gain) *tf.dc_gain *= factor;
+  return tf;
+}
+
+// The table of `block`, lc's block in the table units (BlockInTableUnits), and its `tf`.
+std::string Text(const LinearCase& lc, const StateSpace& block, const TransferFunction& tf,
+                 bool residues) {
   std::string s = lc.c.aircraft.name + "\n" + lc.reference_text;
-  s += "transfer function " + BlockText(lc.block) + "\n";
+  s += "transfer function " + BlockText(block) + "\n";
   s += fmt::format("  numerator    {}\n", PolynomialText(tf.numerator));
   s += fmt::format("  denominator  {}\n", PolynomialText(tf.denominator));
   s += fmt::format("  gain         {:.6g} (leading coefficients, relative degree {})\n", tf.gain,
@@ -83,7 +94,7 @@ std::string Text(const LinearCase& lc, const TransferFunction& tf, bool residues
   if (stable && tf.dc_gain && *tf.dc_gain != 0.0) {
     const StepGrid grid = StepGridFor(tf.poles);
     const StepFigures f =
-        ComputeStepFigures(StepResponse(lc.block, grid.duration, grid.dt), *tf.dc_gain);
+        ComputeStepFigures(StepResponse(block, grid.duration, grid.dt), *tf.dc_gain);
     auto opt = [](const std::optional<double>& v, const char* unit) {
       return v ? fmt::format("{:.4g} {}", *v, unit) : std::string("none");
     };
@@ -136,7 +147,7 @@ void DrawPoleZeroMap(const LinearCase& lc, const TransferFunction& tf, const std
   FrameComplexPlane(panel, tf.poles, tf.zeros);
   PinFarPoints(panel, zeros, "zero");
   if (!zeros.x.empty()) panel.series.push_back(zeros);
-  Plot plot{lc.c.aircraft.name + ": " + BlockText(lc.block), {panel}, 1};
+  Plot plot{lc.c.aircraft.name + ": " + BlockText(BlockInTableUnits(lc.block)), {panel}, 1};
   plot.condition = PlotConditionText(lc.condition.altitude, lc.condition.speed, lc.condition.mach);
   DrawPlot(plot, path);
 }
@@ -158,6 +169,7 @@ void AddTfCommand(CLI::App& app) {
   AddCommonOptions(cmd, opts->common);
   AddTrimOptions(cmd, opts->trim);
   AddBlockOptions(cmd, opts->block);
+  AddUnitsOption(cmd);
   cmd->add_flag("--residues", opts->residues, "Also the partial-fraction expansion (residues)");
   cmd->add_option("--plot", opts->plot, "Pole-zero map: FILE.svg, FILE.png or - (terminal)");
   cmd->callback([opts] {
@@ -165,10 +177,13 @@ void AddTfCommand(CLI::App& app) {
     const LinearCase lc = LoadLinearCase(opts->common, opts->trim, opts->block);
     const TransferFunction tf = ComputeTransferFunction(lc.block);
     if (!opts->plot.empty()) DrawPoleZeroMap(lc, tf, opts->plot);
-    if (opts->common.json)
+    if (opts->common.json) {
       WriteJson(lc, tf, opts->residues);
-    else
-      std::cout << Text(lc, tf, opts->residues);
+    } else {
+      const StateSpace shown = BlockInTableUnits(lc.block);
+      std::cout << Text(lc, shown, Scaled(tf, SignalInTableUnits(1.0, lc.block.output).value),
+                        opts->residues);
+    }
   });
 }
 

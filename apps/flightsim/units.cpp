@@ -91,10 +91,11 @@ std::pair<std::string, double> ImperialProduct(const std::string& product) {
 }  // namespace
 
 void SetTableUnits(UnitSystem system) { table_units = system; }
+UnitSystem TableUnits() { return table_units; }
 
-Shown InTableUnits(double si, const std::string& si_unit) {
+Shown InTableUnits(double si, const std::string& si_unit, ImperialSpeed speed) {
   if (table_units == UnitSystem::kSi) return {si, si_unit};
-  if (si_unit == "m/s") return {si / kKnot, "kt"};
+  if (si_unit == "m/s" && speed == ImperialSpeed::kKnot) return {si / kKnot, "kt"};
   const std::size_t slash = si_unit.find('/');
   const auto [top, top_factor] = ImperialProduct(si_unit.substr(0, slash));
   std::string unit = top;

@@ -38,6 +38,7 @@ std::string UnitList(const Quantity& q);
 enum class UnitSystem { kSi, kImperial };
 // Set once, from the command line, before a command prints; kSi until then.
 void SetTableUnits(UnitSystem system);
+UnitSystem TableUnits();
 
 // A value as a table prints it: in its unit, with `extra_decimals` more than the SI column's
 // format has (a unit much larger than the SI one, slug/ft^3 against kg/m^3, needs them).
@@ -47,12 +48,19 @@ struct Shown {
   int extra_decimals = 0;
 };
 
+// What a speed (m/s) is in imperial tables: kt for an airspeed (trim's, the responses' V), ft/s
+// for a velocity perturbation of a linear model (u, w, v as in Roskam's state-space and
+// transfer-function tables: linearize, tf, freq, loop).
+enum class ImperialSpeed { kKnot, kFootPerSecond };
+
 // `si`, in the SI unit `si_unit` the library gives ("m", "m/s", "N", "kg m^2/s", "kg/m^3": a
 // product of kg, m, N, s, rad and deg with ^powers, at most one '/'), in the table units: as it
 // is for SI; in imperial m is ft (0.3048 m), kg slug (0.45359237 kg x 9.80665 m/s^2 / 0.3048
-// m/s^2), N lbf (0.45359237 kg x 9.80665 m/s^2) and a speed, m/s, kt (1852 m / 3600 s): all
-// exact definitions. Angles stay in deg and times in s.
-Shown InTableUnits(double si, const std::string& si_unit);
+// m/s^2), N lbf (0.45359237 kg x 9.80665 m/s^2) and a speed, m/s, kt (1852 m / 3600 s) or, with
+// kFootPerSecond, ft/s: all exact definitions. Angles stay in deg and times in s; any other
+// word ("g", "unit throttle") is kept as it is.
+Shown InTableUnits(double si, const std::string& si_unit,
+                   ImperialSpeed speed = ImperialSpeed::kKnot);
 
 // "1524.0 m": InTableUnits' value with `decimals` (plus its extra ones), right-aligned in
 // `width`, a space and its unit.
