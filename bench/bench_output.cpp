@@ -1,6 +1,7 @@
 // Speed of the CSV's numbers: the 6001 rows of the 600 s 747 elevator step at 10 Hz (time, the 12
 // states and the 4 controls, 17 columns at 10 significant digits), by the formatter the CSV and
-// JSON use (AppendDigits, std::to_chars) and by fmt's "{:.10g}", which the CSV used before.
+// JSON use (WriteDigits, in place as ResponseCsv writes) and by fmt's "{:.10g}", which the CSV
+// used before.
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
@@ -37,16 +38,21 @@ constexpr int kColumns = 1 + flightsim::kNumStates + flightsim::kNumControls;
 
 void BM_FormatDigits(benchmark::State& state) {
   const std::vector<double> rows = StepRows();
+  // As ResponseCsv writes them: in place into room for the longest numbers.
+  std::string out(rows.size() * (flightsim::MaxDigitsChars(10) + 1) + flightsim::kDigitsRoom, ' ');
   for (auto _ : state) {
-    std::string out;
-    out.reserve(rows.size() * 18);
+    char* p = out.data();
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      flightsim::AppendDigits(out, rows[i], 10);
-      out += (i + 1) % kColumns == 0 ? '\n' : ',';
+      p = flightsim::WriteDigits(p, rows[i], 10);
+      *p++ = (i + 1) % kColumns == 0 ? '\n' : ',';
     }
-    benchmark::DoNotOptimize(out.data());
+    benchmark::DoNotOptimize(p);
+    benchmark::ClobberMemory();
   }
   state.counters["numbers"] = static_cast<double>(rows.size());
+  state.counters["ns_per_number"] = benchmark::Counter(
+      static_cast<double>(rows.size()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_FormatDigits)->Unit(benchmark::kMillisecond);
 

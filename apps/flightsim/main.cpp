@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <iostream>
 #include <iterator>
-#include <sstream>
 #include <string>
 
 #include "commands.hpp"
@@ -44,8 +43,8 @@ void RefuseEmptyOutputNames(CLI::App& app) {
 // std::cout goes to `buffer` for the life of the object.
 class CaptureStandardOutput {
  public:
-  explicit CaptureStandardOutput(std::ostringstream& buffer)
-      : saved_(std::cout.rdbuf(buffer.rdbuf())) {}
+  explicit CaptureStandardOutput(flightsim::cli::StandardOutputBuffer& buffer)
+      : saved_(std::cout.rdbuf(&buffer)) {}
   ~CaptureStandardOutput() { Restore(); }
   CaptureStandardOutput(const CaptureStandardOutput&) = delete;
   CaptureStandardOutput& operator=(const CaptureStandardOutput&) = delete;
@@ -107,7 +106,7 @@ int main(int argc, char** argv) {
     if (!known)
       return Fail(std::string("unknown command '") + argv[1] + "'; commands: " + names, 1);
   }
-  std::ostringstream standard_output;
+  flightsim::cli::StandardOutputBuffer standard_output;
   try {
     CaptureStandardOutput capture(standard_output);
     try {
@@ -123,12 +122,12 @@ int main(int argc, char** argv) {
       return app.exit(e);
     } catch (const flightsim::cli::FailedVerdict& e) {
       capture.Restore();
-      flightsim::cli::CommitOutputs(standard_output.str());
+      flightsim::cli::CommitOutputs(standard_output.text());
       std::cerr << "flightsim: " << flightsim::cli::Printable(e.what()) << "\n";
       return 1;
     }
     capture.Restore();
-    flightsim::cli::CommitOutputs(standard_output.str());
+    flightsim::cli::CommitOutputs(standard_output.text());
   } catch (const CLI::ParseError& e) {
     return Fail(std::string(e.what()) + " (see --help)", 1);
   } catch (const flightsim::InputError& e) {

@@ -19,6 +19,7 @@
 #include <optional>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include "flightsim/errors.hpp"
@@ -127,10 +128,10 @@ void CheckNotAnInput(const std::string& path, const FileId& id) {
                                           "' of this command (choose another output name)");
 }
 
-void StageDirect(const std::string& path, const std::string& content) {
+void StageDirect(const std::string& path, std::string&& content) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
   if (fd < 0) Fail(path, errno);
-  g_direct.push_back({path, fd, content});
+  g_direct.push_back({path, fd, std::move(content)});
 }
 
 // `mode`: the replaced file's, or none for a new file (0666 less the umask).
@@ -170,9 +171,29 @@ void RegisterInput(const std::string& path) {
   if (::stat(path.c_str(), &st) == 0) g_inputs.push_back({{st.st_dev, st.st_ino}, path});
 }
 
-void WriteFileAtomically(const std::string& path, const std::string& content) {
+void StandardOutputBuffer::Append(std::string&& content) {
+  if (text_.empty())
+    text_ = std::move(content);
+  else
+    text_ += content;
+}
+
+StandardOutputBuffer::int_type StandardOutputBuffer::overflow(int_type c) {
+  if (!traits_type::eq_int_type(c, traits_type::eof())) text_ += traits_type::to_char_type(c);
+  return traits_type::not_eof(c);
+}
+
+std::streamsize StandardOutputBuffer::xsputn(const char* s, std::streamsize n) {
+  text_.append(s, static_cast<std::size_t>(n));
+  return n;
+}
+
+void WriteFileAtomically(const std::string& path, std::string content) {
   if (path == "-") {
-    std::cout << content;
+    if (auto* buffer = dynamic_cast<StandardOutputBuffer*>(std::cout.rdbuf()))
+      buffer->Append(std::move(content));
+    else
+      std::cout << content;
     return;
   }
   if (path.empty()) Fail(path, "empty file name");
@@ -185,7 +206,7 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
   }
   CheckNotAnInput(path, {st.st_dev, st.st_ino});
   if (S_ISDIR(st.st_mode)) Fail(path, EISDIR);
-  if (!S_ISREG(st.st_mode)) return StageDirect(path, content);
+  if (!S_ISREG(st.st_mode)) return StageDirect(path, std::move(content));
   // rename() needs only the directory's permission: honour the file's own, as a shell's `>`
   // would.
   if (::access(path.c_str(), W_OK) != 0) Fail(path, errno);

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <stdexcept>
+#include <streambuf>
 #include <string>
 
 namespace flightsim::cli {
@@ -25,7 +26,24 @@ void RegisterInput(const std::string& path);
 // '/', is a directory, is a file the command reads, is an existing file the user may not write
 // (access(W_OK)), is staged already, or cannot be created or written (ENOSPC, EFBIG, ...).
 // The name is kept from when outputs were written at once: they are still atomic, together.
-void WriteFileAtomically(const std::string& path, const std::string& content);
+// `content` is taken by value: a temporary (a whole CSV) is moved, not copied, into the stage.
+void WriteFileAtomically(const std::string& path, std::string content);
+
+// What the command writes on standard output, kept until CommitOutputs: main puts it under
+// std::cout (std::cout.rdbuf), and WriteFileAtomically("-", ...) appends to it directly (the
+// content moved in whole when nothing was written before it), without a stream's copies.
+class StandardOutputBuffer : public std::streambuf {
+ public:
+  const std::string& text() const { return text_; }
+  void Append(std::string&& content);
+
+ protected:
+  int_type overflow(int_type c) override;
+  std::streamsize xsputn(const char* s, std::streamsize n) override;
+
+ private:
+  std::string text_;
+};
 
 // Installs what was staged: writes the direct outputs, then `standard_output` on descriptor 1,
 // then renames every temporary into place. Throws InputError naming the path (or "standard

@@ -452,9 +452,10 @@ std::string ResponseCsv(const SimulationResult& r, const std::vector<CsvColumn>&
   for (const char* name : kResponseSignalNames) out.append(",").append(name);
   for (const CsvColumn& c : extra) out.append(",").append(c.name);
   out += '\n';
-  // The rows written in place into room for the longest numbers, then cut to what they took.
+  // The rows written in place into room for the longest numbers (and the words WriteDigits
+  // stores past the last), then cut to what they took.
   const std::size_t header = out.size(), columns = 1 + kNumResponseSignals + extra.size();
-  out.resize(header + r.trajectory.t.size() * columns * (MaxDigitsChars(10) + 1));
+  out.resize(header + r.trajectory.t.size() * columns * (MaxDigitsChars(10) + 1) + kDigitsRoom);
   char* p = out.data() + header;
   const auto column = [&p](double v) {
     *p++ = ',';
