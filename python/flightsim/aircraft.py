@@ -199,28 +199,65 @@ class OperatingPoint:
     def loop(self, input="elevator", output=None, measure=None, kp=0.0, ki=0.0, kd=0.0,
              reference=1.0, derivative_filter=0.01, sensor_gain=1.0, sensor_lag=0.0,
              washout=0.0, actuator_lag=0.0, sign=-1, proportional_on="error",
-             derivative_on="error"):
+             derivative_on="error", sensor_x=None, disturbance=None, disturbance_amplitude=1.0):
         """A feedback loop closed on the body-axes linear model, as ``flightsim loop``: the
         control ``input``, the measured ``output`` (or ``measure``, a dict signal -> gain of
         one block, e.g. ``{"q": 1, "theta": 0.5}``), the PID ``kp``, ``ki``, ``kd`` (per rad
         of error, SI), the filter, sensor, washout and actuator time constants (s) and
         ``sign`` (-1 negative feedback), and the signal of the ``kp`` and ``kd`` terms
         (``proportional_on``, ``derivative_on``: "error" e = r - z, or "measurement" -z, so a
-        reference step does not kick the actuator). Returns ``loop --json``'s content as a dict:
-        ``open_loop`` (margins, crossovers, Nyquist counts, poles), ``closed_loop`` (poles,
-        ``modes``: the mode each pole is named as, stable, ``step``: the figures of a step of ``reference`` in r, in the unit of the
-        measured signal), ``design``, and
-        ``open_loop_system``, L(s) as a python-control ``StateSpace``."""
+        reference step does not kick the actuator).
+
+        The measured signal is a state (u, w, q, theta; v, p, r, phi, psi), alpha, V, beta or
+        an output signal of the linear model at the trim (nz, nz_sensor, altitude, gamma, ay;
+        ``sensor_x``: nz_sensor's position, m ahead of the centre of mass), as ``--output``
+        and ``--sensor-x``.
+
+        Returns ``loop --json``'s content as a dict: ``open_loop`` (margins, crossovers,
+        Nyquist counts, poles), ``closed_loop`` (poles, ``modes``: the mode each pole is named
+        as, stable, and ``step``: the figures of a step of ``reference`` in r, in the unit of
+        the measured signal), ``design``, and ``open_loop_system``, L(s) as a python-control
+        ``StateSpace``.
+
+        ``disturbance`` "gust", "noise" or "input" is the regulator view (``--disturbance``): no
+        reference, and in place of ``closed_loop["step"]`` a ``closed_loop["disturbance"]`` with
+        ``kind``, ``amplitude`` (``disturbance_amplitude``, SI: a gust in m/s, a sensor bias in
+        the measured signal's unit, an input disturbance at the control in rad or throttle
+        0..1), the figures ``peak``, ``peak_time``, ``recovery_time``, ``residual`` (SI) and
+        the same figures of the plant alone in its ``open_loop`` (None for the noise)."""
         return frequency.loop(self._native, input, output, measure, kp, ki, kd, reference,
+                              sensor_x=sensor_x, disturbance=disturbance,
+                              disturbance_amplitude=disturbance_amplitude,
                               derivative_filter=derivative_filter, sensor_gain=sensor_gain,
                               sensor_lag=sensor_lag, washout=washout, actuator_lag=actuator_lag,
                               sign=sign, proportional_on=proportional_on,
                               derivative_on=derivative_on)
 
+    def root_locus(self, min_gain, max_gain, points=101, input="elevator", output=None,
+                   measure=None, kp=0.0, ki=0.0, kd=0.0, derivative_filter=0.01,
+                   sensor_gain=1.0, sensor_lag=0.0, washout=0.0, actuator_lag=0.0, sign=-1,
+                   proportional_on="error", derivative_on="error", sensor_x=None):
+        """The root locus of :meth:`loop`'s loop (the same keywords) against the gain k in
+        series with the controller, L = k L0, at ``points`` gains evenly spaced from
+        ``min_gain`` to ``max_gain`` (k = 1 is the design), as ``loop --locus
+        KMIN:KMAX:N --json``: a dict of ``input``, ``output`` and ``locus``: ``gains`` (a NumPy
+        array) and ``branches``, one per closed-loop pole, each with ``mode`` (its name at the
+        first gain), ``poles`` (complex NumPy array, one per gain) and ``crossings`` of the
+        imaginary axis (dicts of ``gain``, ``frequency`` rad/s, ``into_right_half_plane``:
+        the gain at which that mode becomes unstable, or stable again)."""
+        return frequency.root_locus(self._native, input, output, measure, kp, ki, kd,
+                                    min_gain, max_gain, points, sensor_x=sensor_x,
+                                    derivative_filter=derivative_filter,
+                                    sensor_gain=sensor_gain, sensor_lag=sensor_lag,
+                                    washout=washout, actuator_lag=actuator_lag, sign=sign,
+                                    proportional_on=proportional_on,
+                                    derivative_on=derivative_on)
+
     # Time responses. Every one returns a pandas DataFrame with the columns of the command
     # line's CSV: t, x, y, z, u, v, w, p, q, r, phi, theta, psi, V, alpha, beta, altitude,
     # elevator, aileron, rudder, throttle (SI, radians; controls absolute), and with
-    # model="compare" the linear run's lin_x ... lin_altitude after them.
+    # model="compare" the linear run's lin_x ... lin_altitude after them; with outputs=True
+    # the output signals nz, nz_sensor, gamma, ay after those (and lin_nz ... under compare).
 
     def step(self, input, amplitude, duration=60.0, start=0.0, **options):
         """A step of ``amplitude`` (rad; throttle 0..1) in the control ``input`` (elevator,
@@ -232,7 +269,10 @@ class OperatingPoint:
         grid: the CSV's lin_* columns); ``rate`` (Hz; default: 20 samples in the
         shortest time constant or period of the linearization, 10 to 1000 Hz, as the command
         line), ``rtol``, ``atol`` (CVODE,
-        default 1e-8), ``wind`` (a constant wind x, y, z in m/s, earth axes). The frame's
+        default 1e-8), ``wind`` (a constant wind x, y, z in m/s, earth axes), ``outputs``
+        (True: the output-signal columns nz and nz_sensor in g, gamma in rad, ay in m/s^2 of
+        each run, as ``--outputs``; at a trim only) with ``sensor_x`` (nz_sensor's position, m
+        ahead of the centre of mass, as ``--sensor-x``; default 0). The frame's
         ``attrs`` hold ``model``, CVODE's ``stats`` per run and the ``start`` state's trim.
         Raises :class:`flightsim.NoSolutionError` where a run leaves the model's validity
         (the frame up to there is the error's ``response``), :class:`flightsim.InputError`
@@ -263,7 +303,11 @@ class OperatingPoint:
         return self._respond("history", duration, **history_inputs(inputs), **options)
 
     def _respond(self, shape, duration, model=None, rate=None, rtol=1e-8, atol=1e-8,
-                 wind=None, **inputs):
+                 wind=None, outputs=False, sensor_x=None, **inputs):
         if model is None:
             model = "nonlinear" if self.trimmed else "linear"
-        return respond(self, model, shape, duration, rate, rtol, atol, wind, **inputs)
+        if sensor_x is not None and not outputs:
+            raise InputError("sensor_x: places the nz_sensor column of outputs=True; give "
+                             "outputs=True")
+        return respond(self, model, shape, duration, rate, rtol, atol, wind, bool(outputs),
+                       0.0 if sensor_x is None else float(sensor_x), **inputs)

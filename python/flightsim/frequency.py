@@ -38,19 +38,40 @@ def _measure(output, measure):
     return [(str(k), float(v)) for k, v in dict(measure).items()]
 
 
-def loop(point, input, output, measure, kp, ki, kd, reference, **design):
-    """``loop --json``'s content (input, output, pid, open_loop, closed_loop with its step,
-    design) and
+def _native_design(design):
+    """The design keywords as the compiled loop takes them (sign an int, the *_on names)."""
+    return {k: (int(v) if k == "sign" else str(v) if k.endswith("_on") else float(v))
+            for k, v in design.items()}
+
+
+def _sensor_x(sensor_x):
+    return None if sensor_x is None else float(sensor_x)
+
+
+def loop(point, input, output, measure, kp, ki, kd, reference, sensor_x=None, disturbance=None,
+         disturbance_amplitude=1.0, **design):
+    """``loop --json``'s content (input, output, pid, open_loop, closed_loop with its step, or
+    with a ``disturbance`` the regulator view, design) and
     ``open_loop_system``, the open loop L(s) as a python-control ``StateSpace``."""
     import control
 
     native = _flightsim.loop(point, input, _measure(output, measure), kp=float(kp),
                              ki=float(ki), kd=float(kd), reference=float(reference),
-                             **{k: (int(v) if k == "sign" else
-                                    str(v) if k.endswith("_on") else float(v))
-                                for k, v in design.items()})
+                             sensor_x=_sensor_x(sensor_x),
+                             disturbance=None if disturbance is None else str(disturbance),
+                             disturbance_amplitude=float(disturbance_amplitude),
+                             **_native_design(design))
     system = native.pop("open_loop_system")
-    closed = dict(native["closed_loop"], step=dict(reference=float(reference), **native["step"]))
+    if disturbance is None:
+        closed = dict(native["closed_loop"],
+                      step=dict(reference=float(reference), **native["step"]))
+    else:
+        regulator = native["disturbance"]
+        closed = dict(native["closed_loop"],
+                      disturbance=dict(kind=str(disturbance),
+                                       amplitude=float(disturbance_amplitude),
+                                       **regulator["closed_loop"],
+                                       open_loop=regulator["open_loop"]))
     out = {"input": input, "output": native["output"],
            "pid": {"kp": float(kp), "ki": float(ki), "kd": float(kd)},
            "open_loop": native["open_loop"], "closed_loop": closed,
@@ -59,3 +80,21 @@ def loop(point, input, output, measure, kp, ki, kd, reference, **design):
                                          system["C"].reshape(1, -1), [[system["D"]]],
                                          inputs=["e"], outputs=["L"])
     return out
+
+
+def root_locus(point, input, output, measure, kp, ki, kd, min_gain, max_gain, points,
+               sensor_x=None, **design):
+    """``loop --locus --json``'s content: input, output and ``locus`` (``gains``, a NumPy
+    array, and ``branches``: per closed-loop pole its ``mode``, ``poles`` a complex NumPy array
+    over the gains and ``crossings`` of the imaginary axis: gain, frequency,
+    into_right_half_plane)."""
+    import numpy as np
+
+    native = _flightsim.root_locus(point, input, _measure(output, measure), kp=float(kp),
+                                   ki=float(ki), kd=float(kd), sensor_x=_sensor_x(sensor_x),
+                                   min_gain=float(min_gain), max_gain=float(max_gain),
+                                   points=int(points), **_native_design(design))
+    branches = [dict(mode=b["mode"], poles=np.array(b["poles"], dtype=complex),
+                     crossings=b["crossings"]) for b in native["branches"]]
+    return {"input": input, "output": native["output"],
+            "locus": {"gains": np.array(native["gains"]), "branches": branches}}

@@ -335,6 +335,18 @@ void AddRunColumns(const SimulationResult& r, const std::string& prefix, bool co
     columns[py::str(prefix + kResponseSignalNames[i])] = Eigen::VectorXd(signals.col(i));
 }
 
+// The output-signal columns of a run (nz, nz_sensor, gamma, ay; none where not asked for).
+void AddOutputColumns(const std::vector<ResponseOutputVector>& outputs, const std::string& prefix,
+                      py::dict& columns) {
+  if (outputs.empty()) return;
+  for (int i = 0; i < kNumResponseOutputs; ++i) {
+    Eigen::VectorXd column(static_cast<Eigen::Index>(outputs.size()));
+    for (std::size_t k = 0; k < outputs.size(); ++k)
+      column(static_cast<Eigen::Index>(k)) = outputs[k][i];
+    columns[py::str(prefix + kResponseOutputNames[i])] = column;
+  }
+}
+
 py::dict StatsDict(const IntegratorStats& s) {
   return py::dict("steps"_a = s.steps, "rhs_evaluations"_a = s.rhs_evaluations,
                   "jacobian_evaluations"_a = s.jacobian_evaluations,
@@ -348,12 +360,18 @@ py::object Stop(const std::optional<SimulationResult>& r) {
 
 // The runs as the CSV has them: t, the main run's columns (the nonlinear one where it ran),
 // the linear run's lin_* beside a nonlinear one; and each run's stop and CVODE counters.
-py::dict RunsDict(const ResponseRuns& runs) {
+py::dict RunsDict(const Response& response) {
+  const ResponseRuns& runs = response.runs;
   const SimulationResult& main = runs.nonlinear ? *runs.nonlinear : *runs.linear;
+  const bool both = runs.nonlinear && runs.linear;
   py::dict columns;
   columns["t"] = main.trajectory.t;
   AddRunColumns(main, "", true, columns);
-  if (runs.nonlinear && runs.linear) AddRunColumns(*runs.linear, "lin_", false, columns);
+  if (both) AddRunColumns(*runs.linear, "lin_", false, columns);
+  // The output signals (ResponseOutputsOf) after them, as --outputs: the main run's,
+  // then the linear run's lin_* beside a nonlinear one.
+  AddOutputColumns(response.outputs.nonlinear, "", columns);
+  AddOutputColumns(response.outputs.linear, both ? "lin_" : "", columns);
   py::dict stats, stops;
   if (runs.nonlinear) stats["nonlinear"] = StatsDict(runs.nonlinear->stats);
   if (runs.linear) stats["linear"] = StatsDict(runs.linear->stats);
@@ -403,6 +421,32 @@ LoopAction LoopActionNamed(const char* field, const std::string& name) {
                    "\"");
 }
 
+// The LoopDesign of the keywords of loop and root_locus.
+LoopDesign Design(double kp, double ki, double kd, double derivative_filter, double sensor_gain,
+                  double sensor_lag, double washout, double actuator_lag, int sign,
+                  const std::string& proportional_on, const std::string& derivative_on) {
+  return {kp,
+          ki,
+          kd,
+          derivative_filter,
+          sensor_gain,
+          sensor_lag,
+          washout,
+          actuator_lag,
+          sign,
+          LoopActionNamed("derivative_on", derivative_on),
+          LoopActionNamed("proportional_on", proportional_on)};
+}
+
+// The regulator figures as `loop --json`'s closed_loop.disturbance has them (peak, peak_time,
+// recovery_time, residual; all None without figures).
+py::dict RegulatorDict(const std::optional<RegulatorFigures>& f) {
+  return py::dict("peak"_a = f ? Number(f->peak) : py::none(),
+                  "peak_time"_a = f ? Number(f->peak_time) : py::none(),
+                  "recovery_time"_a = f ? Number(f->recovery_time) : py::none(),
+                  "residual"_a = f ? Number(f->residual) : py::none());
+}
+
 py::dict LoopDict(const Loop& loop) {
   const LoopAnalysis& a = loop.analysis;
   const StabilityMargins& m = a.margins;
@@ -414,9 +458,16 @@ py::dict LoopDict(const Loop& loop) {
     gain_crossovers.append(
         py::dict("frequency"_a = g.frequency, "phase_margin_deg"_a = g.phase_margin_deg));
   auto maybe = [](bool has, double v) { return has ? py::object(py::float_(v)) : py::none(); };
-  const std::optional<StepFigures>& f = loop.step.figures;
+  const std::optional<StepFigures>& f = loop.step ? loop.step->figures : std::nullopt;
   auto figure = [&](auto member) { return f ? Number(member(*f)) : py::none(); };
-  return py::dict(
+  py::dict d(
+      "disturbance"_a =
+          loop.regulator
+              ? py::object(py::dict(
+                    "closed_loop"_a = RegulatorDict(loop.regulator->closed.figures),
+                    "open_loop"_a = RegulatorDict(
+                        loop.regulator->open ? loop.regulator->open->figures : std::nullopt)))
+              : py::none(),
       "output"_a = loop.plant.block.output, "gust"_a = loop.plant.gust,
       "open_loop"_a = py::dict(
           "gain_margin_db"_a =
@@ -442,6 +493,31 @@ py::dict LoopDict(const Loop& loop) {
       "open_loop_system"_a =
           py::dict("A"_a = a.open_loop.A, "B"_a = a.open_loop.B, "C"_a = a.open_loop.C,
                    "D"_a = a.open_loop.D, "states"_a = a.open_loop.states));
+  if (!loop.step) d["step"] = py::none();
+  return d;
+}
+
+// `loop --locus --json`'s "locus": the gains and, per branch, the mode, the poles (complex) and
+// the crossings of the imaginary axis.
+py::dict LocusDict(const Locus& l) {
+  py::list branches;
+  for (const RootLocusBranch& b : l.locus.branches) {
+    py::list crossings;
+    for (const RootLocusCrossing& c : b.crossings)
+      crossings.append(py::dict("gain"_a = c.gain, "frequency"_a = c.frequency,
+                                "into_right_half_plane"_a = c.into_right_half_plane));
+    branches.append(py::dict("mode"_a = b.mode, "poles"_a = b.poles, "crossings"_a = crossings));
+  }
+  return py::dict("output"_a = l.plant.block.output, "gains"_a = l.locus.gains,
+                  "branches"_a = branches);
+}
+
+// The disturbance input by its name, as `loop --disturbance` names it.
+LoopInput DisturbanceNamed(const std::string& name) {
+  if (name == "gust") return kGustInput;
+  if (name == "noise") return kNoiseInput;
+  if (name == "input") return kInputDisturbance;
+  throw InputError("disturbance: must be \"gust\", \"noise\" or \"input\", got \"" + name + "\"");
 }
 
 // A library call with the GIL released: it touches no Python object.
@@ -548,23 +624,39 @@ PYBIND11_MODULE(_flightsim, m) {
          const std::vector<std::pair<std::string, double>>& measure, double kp, double ki,
          double kd, double derivative_filter, double sensor_gain, double sensor_lag, double washout,
          double actuator_lag, int sign, double reference, const std::string& proportional_on,
-         const std::string& derivative_on) {
-        const LoopDesign design{kp,
-                                ki,
-                                kd,
-                                derivative_filter,
-                                sensor_gain,
-                                sensor_lag,
-                                washout,
-                                actuator_lag,
-                                sign,
-                                LoopActionNamed("derivative_on", derivative_on),
-                                LoopActionNamed("proportional_on", proportional_on)};
-        return LoopDict(WithoutGil([&] { return LoopAt(p, input, measure, design, reference); }));
+         const std::string& derivative_on, std::optional<double> sensor_x,
+         std::optional<std::string> disturbance, double disturbance_amplitude) {
+        const LoopDesign design =
+            Design(kp, ki, kd, derivative_filter, sensor_gain, sensor_lag, washout, actuator_lag,
+                   sign, proportional_on, derivative_on);
+        std::optional<Disturbance> d;
+        if (disturbance) d = Disturbance{DisturbanceNamed(*disturbance), disturbance_amplitude};
+        return LoopDict(
+            WithoutGil([&] { return LoopAt(p, input, measure, design, reference, sensor_x, d); }));
       },
       "point"_a, "input"_a, "measure"_a, "kp"_a, "ki"_a, "kd"_a, "derivative_filter"_a,
       "sensor_gain"_a, "sensor_lag"_a, "washout"_a, "actuator_lag"_a, "sign"_a, "reference"_a,
-      "proportional_on"_a = "error", "derivative_on"_a = "error");
+      "proportional_on"_a = "error", "derivative_on"_a = "error", "sensor_x"_a = py::none(),
+      "disturbance"_a = py::none(), "disturbance_amplitude"_a = 1.0);
+  m.def(
+      "root_locus",
+      [](const OperatingPoint& p, const std::string& input,
+         const std::vector<std::pair<std::string, double>>& measure, double kp, double ki,
+         double kd, double derivative_filter, double sensor_gain, double sensor_lag, double washout,
+         double actuator_lag, int sign, double min_gain, double max_gain, int points,
+         const std::string& proportional_on, const std::string& derivative_on,
+         std::optional<double> sensor_x) {
+        const LoopDesign design =
+            Design(kp, ki, kd, derivative_filter, sensor_gain, sensor_lag, washout, actuator_lag,
+                   sign, proportional_on, derivative_on);
+        return LocusDict(WithoutGil([&] {
+          return LocusAt(p, input, measure, design, sensor_x, min_gain, max_gain, points);
+        }));
+      },
+      "point"_a, "input"_a, "measure"_a, "kp"_a, "ki"_a, "kd"_a, "derivative_filter"_a,
+      "sensor_gain"_a, "sensor_lag"_a, "washout"_a, "actuator_lag"_a, "sign"_a, "min_gain"_a,
+      "max_gain"_a, "points"_a, "proportional_on"_a = "error", "derivative_on"_a = "error",
+      "sensor_x"_a = py::none());
   // A time response: the inputs from a pulse (`shape` step, impulse or doublet of `input`) or
   // from a history in the CSV form of `sim --inputs` (`history`: its text, named `source` in
   // messages; or `history_path`, a file).
@@ -574,8 +666,9 @@ PYBIND11_MODULE(_flightsim, m) {
          double amplitude, double width, double start, const std::string& history,
          const std::string& history_path, const std::string& source, std::optional<double> duration,
          std::optional<double> rate, double rtol, double atol,
-         std::optional<std::array<double, 3>> wind, bool nonlinear, bool linear) {
-        ResponseRuns runs = WithoutGil([&] {
+         std::optional<std::array<double, 3>> wind, bool nonlinear, bool linear, bool outputs,
+         double sensor_x) {
+        const Response response = WithoutGil([&] {
           ResponseArguments a;
           if (!history_path.empty())
             a.inputs = LoadInputHistory(history_path);
@@ -593,14 +686,16 @@ PYBIND11_MODULE(_flightsim, m) {
           if (wind) a.wind = Eigen::Vector3d((*wind)[0], (*wind)[1], (*wind)[2]);
           a.nonlinear = nonlinear;
           a.linear = linear;
+          a.outputs = outputs;
+          a.sensor_x = sensor_x;
           return Respond(p, a);
         });
-        return RunsDict(runs);
+        return RunsDict(response);
       },
       "point"_a, "shape"_a, "input"_a = "", "amplitude"_a = 0.0, "width"_a = 0.0, "start"_a = 0.0,
       "history"_a = "", "history_path"_a = "", "source"_a = "inputs", "duration"_a = py::none(),
       "rate"_a = py::none(), "rtol"_a = 1e-8, "atol"_a = 1e-8, "wind"_a = py::none(),
-      "nonlinear"_a = true, "linear"_a = false);
+      "nonlinear"_a = true, "linear"_a = false, "outputs"_a = false, "sensor_x"_a = 0.0);
   // For bench/python_overhead.py: the seconds `repeat` calls of TrimAircraft ("trim") or of
   // Analyse at its trim ("modes") take inside C++, the baseline of the Python call overhead:
   // (wall clock, this thread's CPU time), the second not counting the time other processes
@@ -629,9 +724,10 @@ PYBIND11_MODULE(_flightsim, m) {
       [](const std::shared_ptr<Aircraft>& aircraft, const std::vector<double>& altitudes,
          const std::vector<double>& speeds, const std::vector<double>& machs, unsigned threads,
          bool glide, std::optional<double> throttle, std::optional<double> mass,
-         std::optional<double> cg, std::optional<double> cg_mac) {
-        const SweepArguments arguments{altitudes,         speeds, machs, threads, glide, throttle,
-                                       {mass, cg, cg_mac}};
+         std::optional<double> cg, std::optional<double> cg_mac, const std::vector<double>& masses,
+         const std::vector<double>& cgs, const std::vector<double>& cg_macs) {
+        const SweepArguments arguments{altitudes,          speeds, machs, threads, glide, throttle,
+                                       {mass, cg, cg_mac}, masses, cgs,   cg_macs};
         std::vector<SweepPoint> points;
         WithoutGil([&] {
           SweepAircraft(aircraft, arguments, [&](const SweepPoint& p) { points.push_back(p); });
@@ -643,7 +739,8 @@ PYBIND11_MODULE(_flightsim, m) {
       },
       "aircraft"_a, "altitudes"_a, "speeds"_a, "machs"_a, "threads"_a = 0, "glide"_a = false,
       "throttle"_a = py::none(), "mass"_a = py::none(), "cg"_a = py::none(),
-      "cg_mac"_a = py::none());
+      "cg_mac"_a = py::none(), "masses"_a = std::vector<double>{}, "cgs"_a = std::vector<double>{},
+      "cg_macs"_a = std::vector<double>{});
   m.def(
       "load",
       [](const std::string& path) {

@@ -3,6 +3,7 @@
 
 #include <ceres/jet.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string_view>
@@ -21,13 +22,18 @@ namespace {
 // Python user gave keywords of the same names (bank=..., altitude=...), so the prefix goes.
 // Loading::cg_mac is the keyword cg given as a percentage of the mean aerodynamic chord.
 std::string KeywordsForFields(std::string message) {
-  const std::string_view cg_mac = "Loading::cg_mac";
-  for (size_t at = message.find(cg_mac); at != std::string::npos; at = message.find(cg_mac, at))
-    message.replace(at, cg_mac.size(), "cg");
-  for (std::string_view prefix :
-       {"TrimRequest::", "Condition::", "SimulationOptions::", "LoopDesign::", "Loading::"})
-    for (size_t at = message.find(prefix); at != std::string::npos; at = message.find(prefix, at))
-      message.erase(at, prefix.size());
+  const auto replace_all = [&](std::string_view from, std::string_view to) {
+    for (size_t at = message.find(from); at != std::string::npos;
+         at = message.find(from, at + to.size()))
+      message.replace(at, from.size(), to);
+  };
+  replace_all("Loading::cg_mac", "cg");
+  replace_all("ComputeRootLocus(min_gain, max_gain)", "min_gain, max_gain");
+  replace_all("ComputeRootLocus(points)", "points");
+  replace_all("DisturbanceStep(amplitude)", "disturbance_amplitude");
+  for (std::string_view prefix : {"TrimRequest::", "Condition::", "SimulationOptions::",
+                                  "LoopDesign::", "Loading::", "ResponseRequest::"})
+    replace_all(prefix, "");
   return message;
 }
 
@@ -147,16 +153,49 @@ Transfer TransferAt(const OperatingPoint& p, const std::string& input, const std
   return t;
 }
 
+namespace {
+
+// The plant of LoopAt and LocusAt (SignalLoopPlantAt), `sensor_x` only where nz_sensor is
+// measured.
+LoopPlant PlantOf(const OperatingPoint& p, const std::string& input,
+                  const std::vector<std::pair<std::string, double>>& measure,
+                  std::optional<double> sensor_x) {
+  if (sensor_x && std::none_of(measure.begin(), measure.end(),
+                               [](const auto& m) { return m.first == "nz_sensor"; }))
+    throw InputError("sensor_x: places the nz_sensor output; measure nz_sensor");
+  return InKeywords([&] {
+    return SignalLoopPlantAt(*p.aircraft, p.point, input, measure, sensor_x.value_or(0));
+  });
+}
+
+}  // namespace
+
 Loop LoopAt(const OperatingPoint& p, const std::string& input,
             const std::vector<std::pair<std::string, double>>& measure, const LoopDesign& design,
-            double reference) {
-  Loop loop{LoopPlantAt(*p.aircraft, p.point, input, measure), {}, {}};
+            double reference, std::optional<double> sensor_x,
+            std::optional<Disturbance> disturbance) {
+  Loop loop{PlantOf(p, input, measure, sensor_x), {}, {}, {}};
   loop.analysis = InKeywords([&] { return AnalyzeLoop(loop.plant, design); });
-  loop.step = ReferenceStep(loop.analysis, reference);
+  if (disturbance)
+    loop.regulator = InKeywords([&] {
+      return RegulatorResponsesOf(loop.plant, loop.analysis, disturbance->input,
+                                  disturbance->amplitude);
+    });
+  else
+    loop.step = ReferenceStep(loop.analysis, reference);
   return loop;
 }
 
-ResponseRuns Respond(const OperatingPoint& p, const ResponseArguments& arguments) {
+Locus LocusAt(const OperatingPoint& p, const std::string& input,
+              const std::vector<std::pair<std::string, double>>& measure, const LoopDesign& design,
+              std::optional<double> sensor_x, double min_gain, double max_gain, int points) {
+  Locus l{PlantOf(p, input, measure, sensor_x), {}};
+  l.locus =
+      InKeywords([&] { return ComputeRootLocus(l.plant, design, min_gain, max_gain, points); });
+  return l;
+}
+
+Response Respond(const OperatingPoint& p, const ResponseArguments& arguments) {
   ResponseRequest request;
   request.inputs = arguments.inputs;
   if (arguments.wind) {
@@ -169,7 +208,12 @@ ResponseRuns Respond(const OperatingPoint& p, const ResponseArguments& arguments
   request.options = arguments.options;
   request.nonlinear = arguments.nonlinear;
   request.linear = arguments.linear;
-  return InKeywords([&] { return SimulateResponse(*p.aircraft, p.point, request); });
+  return InKeywords([&] {
+    Response r{SimulateResponse(*p.aircraft, p.point, request), {}};
+    if (arguments.outputs)
+      r.outputs = ResponseOutputsOf(*p.aircraft, p.point, request, r.runs, arguments.sensor_x);
+    return r;
+  });
 }
 
 InputHistory PulseHistory(const std::string& shape, const std::string& input, double amplitude,
@@ -205,14 +249,26 @@ void SweepAircraft(const std::shared_ptr<const Aircraft>& file, const SweepArgum
   request.threads = arguments.threads;
   request.trim.glide = arguments.glide;
   request.trim.throttle = arguments.throttle;
-  // The loading through the sweep (AircraftAtLoading per point), as `sweep --mass --cg`; one
-  // loading for every point, so a loading the aircraft refuses is an InputError up front.
+  // The loading through the sweep (AircraftAtLoading per point), as `sweep --mass --cg`: one
+  // loading for every point (a loading the aircraft refuses is an InputError up front), or grid
+  // axes (a loading refused is that point's error).
   const Loading& l = arguments.loading;
+  if ((l.mass && !arguments.masses.empty()) ||
+      ((l.cg || l.cg_mac) && !(arguments.cgs.empty() && arguments.cg_macs.empty())))
+    throw std::logic_error("SweepAircraft: a loading both fixed and swept");
   AtLoading(file, l);
-  if (l.mass) request.masses = {*l.mass};
-  if (l.cg) request.cgs = {*l.cg};
-  if (l.cg_mac) request.cg_macs = {*l.cg_mac};
-  InKeywords([&] { Sweep(*file, request, sink); });
+  request.masses = l.mass ? std::vector<double>{*l.mass} : arguments.masses;
+  request.cgs = l.cg ? std::vector<double>{*l.cg} : arguments.cgs;
+  request.cg_macs = l.cg_mac ? std::vector<double>{*l.cg_mac} : arguments.cg_macs;
+  // A point's error in the keywords' words (cg for Loading::cg, ...), as its message would be.
+  InKeywords([&] {
+    Sweep(*file, request, [&](const SweepPoint& p) {
+      if (p.error.empty()) return sink(p);
+      SweepPoint worded = p;
+      worded.error = KeywordsForFields(p.error);
+      sink(worded);
+    });
+  });
 }
 
 }  // namespace flightsim::python

@@ -13,12 +13,14 @@
 
 #include "flightsim/aircraft.hpp"
 #include "flightsim/analysis.hpp"
+#include "flightsim/analysis_signals.hpp"
 #include "flightsim/handling_qualities.hpp"
 #include "flightsim/inputs.hpp"
 #include "flightsim/loading.hpp"
 #include "flightsim/loop.hpp"
 #include "flightsim/output_signals.hpp"
 #include "flightsim/response_signals.hpp"
+#include "flightsim/root_locus.hpp"
 #include "flightsim/simulation.hpp"
 #include "flightsim/state_space.hpp"
 #include "flightsim/transfer.hpp"
@@ -102,26 +104,53 @@ struct Transfer {
 Transfer TransferAt(const OperatingPoint& point, const std::string& input,
                     const std::string& output, const std::vector<double>& frequencies = {});
 
-// The loop from `input` to the measured combination (LoopPlantAt: body axes) closed by
-// `design` (AnalyzeLoop), and a step of `reference` in r on the closed loop (ReferenceStep).
+// The loop from `input` to the measured combination (SignalLoopPlantAt: body axes; an output signal
+// such as nz, nz_sensor at `sensor_x` m ahead of the centre of mass, the block of its C and D
+// rows) closed by `design` (AnalyzeLoop), and either a step of `reference` in r on the closed
+// loop (ReferenceStep) or, with a `disturbance`, the regulator view (RegulatorResponsesOf): the
+// step of that input, SI, with no reference. InputError for `sensor_x` given without nz_sensor
+// in `measure`.
+struct Disturbance {
+  LoopInput input = kGustInput;
+  double amplitude = 1;  // m/s (gust), the measured signal's SI unit (noise), rad or 0..1 (input)
+};
 struct Loop {
   LoopPlant plant;
   LoopAnalysis analysis;
-  ClosedLoopStep step;
+  std::optional<ClosedLoopStep> step;
+  std::optional<RegulatorResponses> regulator;
 };
 Loop LoopAt(const OperatingPoint& point, const std::string& input,
             const std::vector<std::pair<std::string, double>>& measure, const LoopDesign& design,
-            double reference);
+            double reference, std::optional<double> sensor_x = std::nullopt,
+            std::optional<Disturbance> disturbance = std::nullopt);
+
+// The root locus of that loop against the gain k in series with the controller
+// (ComputeRootLocus): `points` gains evenly spaced from min_gain to max_gain.
+struct Locus {
+  LoopPlant plant;
+  RootLocus locus;
+};
+Locus LocusAt(const OperatingPoint& point, const std::string& input,
+              const std::vector<std::pair<std::string, double>>& measure, const LoopDesign& design,
+              std::optional<double> sensor_x, double min_gain, double max_gain, int points);
 
 // A time response (SimulateResponse) from the operating point: the nonlinear run, the 12-state
-// linear one (the only one a derivatives file has), or both on one time grid.
+// linear one (the only one a derivatives file has), or both on one time grid; with `outputs`,
+// the runs' output signals (ResponseOutputsOf).
 struct ResponseArguments {
   InputHistory inputs{std::vector<InputRow>(1)};
   SimulationOptions options;
   std::optional<Eigen::Vector3d> wind;  // a constant wind added to every row, m/s earth axes
   bool nonlinear = true, linear = false;
+  bool outputs = false;  // ResponseOutputsOf: nz, nz_sensor, gamma, ay of each run
+  double sensor_x = 0;   // m, nz_sensor ahead of the centre of mass
 };
-ResponseRuns Respond(const OperatingPoint& point, const ResponseArguments& arguments);
+struct Response {
+  ResponseRuns runs;
+  ResponseOutputs outputs;  // empty unless asked for
+};
+Response Respond(const OperatingPoint& point, const ResponseArguments& arguments);
 
 // The input history of a step, impulse or doublet (`shape`) of the control named `input`
 // (StepInput, ImpulseInput, DoubletInput); InputError naming `input` for another name.
@@ -132,14 +161,18 @@ InputHistory PulseHistory(const std::string& shape, const std::string& input, do
 // altitude, the absolute controls), one row per sample of a run, SI and radians.
 Eigen::MatrixXd ResponseSignals(const SimulationResult& run);
 
-// Sweep over altitudes x (speeds or machs) at the file's condition, straight flight (or a glide)
-// at the loading; each point handed to `sink` in grid order.
+// Sweep over altitudes x (speeds or machs) x masses x (cgs or cg_macs) at the file's condition,
+// straight flight (or a glide); each point handed to `sink` in grid order. The loading: one
+// (`loading`, refused up front as an InputError where the aircraft refuses it, as
+// Aircraft.trim) or grid axes (`masses`, `cgs`, `cg_macs`: a loading the aircraft refuses is
+// that point's error), not both for one quantity.
 struct SweepArguments {
   std::vector<double> altitudes, speeds, machs;
   unsigned threads = 0;            // 0: every core
   bool glide = false;              // TrimRequest::glide
   std::optional<double> throttle;  // TrimRequest::throttle
   Loading loading;                 // AircraftAtLoading
+  std::vector<double> masses, cgs, cg_macs;
 };
 void SweepAircraft(const std::shared_ptr<const Aircraft>& aircraft, const SweepArguments& arguments,
                    const std::function<void(const SweepPoint&)>& sink);

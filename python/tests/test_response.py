@@ -69,6 +69,46 @@ def test_a_pulse_response_is_the_csv(name, method, keywords, args, model, flags)
                                          else {model})
 
 
+OUTPUTS = ["nz", "nz_sensor", "gamma", "ay"]
+
+
+@pytest.mark.parametrize("model,flags", MODELS, ids=[m[0] for m in MODELS])
+@pytest.mark.parametrize("name,method,keywords,args", PULSES[:3],
+                         ids=[f"{p[0]}-{p[1]}-{p[2]['input']}" for p in PULSES[:3]])
+def test_the_output_signals_are_the_csv_of_outputs(name, method, keywords, args, model, flags):
+    op = flightsim.load(DATA / name).trim()
+    frame = getattr(op, method)(model=model, outputs=True, sensor_x=2.5, **keywords)
+    header, rows = cli_csv(args[0], DATA / name, *args[1:], *flags, "--outputs", "--sensor-x",
+                           "2.5")
+    compare = model == "compare"
+    assert header == (COLUMNS + (LINEAR if compare else []) + OUTPUTS
+                      + (["lin_" + c for c in OUTPUTS] if compare else []))
+    assert_frame_is_csv(frame, header, rows)
+
+
+def test_the_outputs_of_an_input_history_and_their_errors(tmp_path, derivatives_file):
+    import pandas as pd
+
+    path = DATA / "cessna172.yaml"
+    history = pd.DataFrame({"t": [0, 1, 1.5, 3], "elevator": [0, -0.02, -0.02, 0],
+                            "wind_z": [0, 0, 1, 1]})
+    file = tmp_path / "inputs.csv"
+    history.to_csv(file, index=False)
+    header, rows = cli_csv("sim", path, "--inputs", file, "--outputs")
+    op = flightsim.load(path).trim()
+    frame = op.simulate(history, outputs=True)
+    assert_frame_is_csv(frame, header, rows)
+    # nz in g at t = 0, the trimmed level flight: the specific force g up, cos(theta) g along
+    # the body's -z (to the trim's residual: 1e-9 g is far above it and far below the
+    # 1.7e-5 by which cos(theta) differs from 1 here).
+    assert frame["nz"].iloc[0] == pytest.approx(math.cos(frame["theta"].iloc[0]), abs=1e-9)
+    with pytest.raises(flightsim.InputError, match="^sensor_x: places the nz_sensor column"):
+        op.simulate(history, sensor_x=1.0)
+    with pytest.raises(flightsim.InputError, match="^outputs: .* the output signals need the "
+                                                   "nonlinear model"):
+        flightsim.load(derivatives_file).reference().step("elevator", 0.01, outputs=True)
+
+
 def test_a_derivatives_file_runs_the_linear_model_from_its_reference(derivatives_file):
     op = flightsim.load(derivatives_file).reference()
     frame = op.step("elevator", math.radians(1), duration=20)
