@@ -336,7 +336,7 @@ SpecAnalysis AnalyzeLoopSpec(const LinearizedAircraft& model, const LoopSpec& sp
   SpecAnalysis a;
   a.plant = MakeSpecPlant(model, spec);
   a.closed_loop = MakeSpecClosedLoop(a.plant, spec);
-  a.poles = NamePoles(model, a.plant, a.closed_loop);
+  a.poles = NamePoles(model, a.plant, spec, a.closed_loop);
   const SpecStages st = detail::MakeSpecStages(spec);
   std::vector<Complex> open = Eigenvalues(a.plant.A);
   for (const Matrix* A : {&st.As, &st.Aj})

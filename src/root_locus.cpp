@@ -1,13 +1,14 @@
 // The root locus against the loop gain (root_locus.hpp): closed loops of the scaled plant,
-// branches tracked by nearest poles, crossings of the imaginary axis refined by bisection.
+// branches tracked by nearest poles (pole_continuation.hpp), crossings of the imaginary axis
+// refined by bisection.
 #include "flightsim/root_locus.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "flightsim/errors.hpp"
 #include "flightsim/types.hpp"
+#include "pole_continuation.hpp"
 
 namespace flightsim {
 namespace {
@@ -25,6 +26,9 @@ struct LoopAtGain {
     return MakeClosedLoop(scaled, compensator);
   }
   std::vector<Complex> Poles(double k) const { return PolesOf(Closed(k).A); }
+  detail::PolesAtGain AsFunction() const {
+    return [this](double k) { return Poles(k); };
+  }
 };
 
 Complex Nearest(const std::vector<Complex>& poles, Complex target) {
@@ -32,20 +36,6 @@ Complex Nearest(const std::vector<Complex>& poles, Complex target) {
   for (const Complex& p : poles)
     if (std::abs(p - target) < std::abs(best - target)) best = p;
   return best;
-}
-
-// The poles of `next` in the order of the branches' previous poles: each branch, in turn, takes
-// the nearest pole not yet taken.
-std::vector<Complex> Track(const std::vector<Complex>& previous, std::vector<Complex> next) {
-  std::vector<Complex> ordered;
-  for (const Complex& p : previous) {
-    std::size_t best = 0;
-    for (std::size_t j = 1; j < next.size(); ++j)
-      if (std::abs(next[j] - p) < std::abs(next[best] - p)) best = j;
-    ordered.push_back(next[best]);
-    next.erase(next.begin() + static_cast<std::ptrdiff_t>(best));
-  }
-  return ordered;
 }
 
 // The gain in [k0, k1] where the branch from p0 (at k0) to p1 (at k1) has real part 0, by
@@ -67,54 +57,14 @@ RootLocusCrossing Refine(const LoopAtGain& loop, double k0, Complex p0, double k
   return {k0 + t * (k1 - k0), std::abs((p0 + t * (p1 - p0)).imag()), rising};
 }
 
-// One step of the branches from (k0, p0) to k1, halved (to at most 2^10 pieces) until every
-// pole moves by less than a third of its distance to the nearest other pole, so that the
-// nearest-pole assignment follows each branch; `on_piece` sees every accepted piece.
-template <typename OnPiece>
-std::vector<Complex> Follow(const LoopAtGain& loop, double k0, const std::vector<Complex>& p0,
-                            double k1, const OnPiece& on_piece, int depth = 0) {
-  const std::vector<Complex> p1 = Track(p0, loop.Poles(k1));
-  double scale = 1.0;
-  for (const Complex& p : p0) scale = std::max(scale, std::abs(p));
-  bool resolved = true;
-  for (std::size_t b = 0; b < p0.size() && resolved; ++b) {
-    double nearest = std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < p0.size(); ++j)
-      if (j != b) nearest = std::min(nearest, std::abs(p0[j] - p0[b]));
-    resolved = std::abs(p1[b] - p0[b]) <= nearest / 3.0 + 1e-9 * scale;
-  }
-  if (resolved || depth >= 10) {
-    on_piece(k0, p0, k1, p1);
-    return p1;
-  }
-  const double km = 0.5 * (k0 + k1);
-  const std::vector<Complex> pm = Follow(loop, k0, p0, km, on_piece, depth + 1);
-  return Follow(loop, km, pm, k1, on_piece, depth + 1);
-}
-
-// The names of the poles `at` (in their order) of the loop at gain k: the names of the
-// branches they lie on, followed from k = 0, where the plant and the compensator are apart and
-// ClosedLoopModeNames names each pole by its own eigenvector. A pair takes its upper root's.
+// The names of the poles `at` (in their order) of the loop at gain k, followed from k = 0,
+// where the plant and the compensator are apart and ClosedLoopModeNames names each pole by its
+// own eigenvector.
 std::vector<std::string> NamesByContinuation(const LoopAtGain& loop, double k,
                                              const std::vector<Complex>& at) {
   const ClosedLoop open = loop.Closed(0.0);
   const std::vector<Complex> p0 = PolesOf(open.A);
-  const std::vector<std::string> names0 = ClosedLoopModeNames(open, p0);
-  const std::vector<Complex> pk =
-      k == 0.0 ? p0 : Follow(loop, 0.0, p0, k, [](double, const auto&, double, const auto&) {});
-  std::vector<std::string> names(at.size());
-  for (std::size_t i = 0; i < at.size(); ++i) {
-    std::size_t best = 0;
-    for (std::size_t j = 1; j < pk.size(); ++j)
-      if (std::abs(pk[j] - at[i]) < std::abs(pk[best] - at[i])) best = j;
-    names[i] = names0[best];
-  }
-  for (std::size_t i = 0; i < at.size(); ++i) {
-    if (at[i].imag() >= 0.0) continue;
-    for (std::size_t j = 0; j < at.size(); ++j)
-      if (at[j] == std::conj(at[i])) names[i] = names[j];
-  }
-  return names;
+  return detail::NamesByContinuation(loop.AsFunction(), p0, ClosedLoopModeNames(open, p0), k, at);
 }
 
 }  // namespace
@@ -146,6 +96,7 @@ RootLocus ComputeRootLocus(const LoopPlant& plant, const LoopDesign& design, dou
                      std::to_string(kMaxRootLocusPoints) + ", got " + std::to_string(points));
   const Compensator compensator = MakeCompensator(design);
   const LoopAtGain loop{plant, compensator};
+  const detail::PolesAtGain poles_at = loop.AsFunction();
 
   RootLocus locus;
   for (int i = 0; i < points; ++i)
@@ -168,7 +119,8 @@ RootLocus ComputeRootLocus(const LoopPlant& plant, const LoopDesign& design, dou
     }
   };
   for (int i = 1; i < points; ++i) {
-    previous = Follow(loop, locus.gains[i - 1], previous, locus.gains[i], crossings);
+    previous =
+        detail::FollowPoles(poles_at, locus.gains[i - 1], previous, locus.gains[i], crossings);
     for (std::size_t b = 0; b < previous.size(); ++b)
       locus.branches[b].poles.push_back(previous[b]);
   }

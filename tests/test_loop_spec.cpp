@@ -221,6 +221,87 @@ TEST(LoopSpec, PolesAreNamedAsModes) {
   EXPECT_EQ(std::count(names.begin(), names.end(), "spiral"), 1);
 }
 
+// The names of the closed-loop poles of `a` that lie on pairs, upper roots only, slowest first.
+std::vector<std::string> PairNames(const SpecAnalysis& a) {
+  std::vector<std::string> names;
+  for (const NamedPole& p : a.poles)
+    if (p.pole.imag() > 0.0) names.push_back(p.name);
+  return names;
+}
+
+// |u| / |w| of the closed loop's eigenvector for `pole` (the plant's first two states).
+double SpeedToIncidence(const SpecAnalysis& a, Complex pole) {
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(a.closed_loop.A, true);
+  Eigen::Index k = 0;
+  (es.eigenvalues().array() - pole).abs().minCoeff(&k);
+  return std::abs(es.eigenvectors()(0, k)) / std::abs(es.eigenvectors()(1, k));
+}
+
+// The pitch-rate damper inside pitch-attitude hold of data/loops: two closed-loop pairs, the
+// slow one (-0.18 +- 0.13i, omega_n 0.22 rad/s) the phugoid the attitude loop has damped and
+// sped up (its eigenvector is mostly speed: |u| / |w| 3.6 against the fast pair's 0.26, per the
+// checks below) and the fast one (-1.03 +- 1.40i, omega_n 1.74 rad/s) the short period the rate
+// damper has stiffened (mostly incidence); on the root locus from k = 0 the open loop's phugoid
+// (omega_n 0.07) moves out to the slow pair and its short period to the fast one. Named at the
+// design by the eigenvector's largest modal share, both read short_period.
+TEST(LoopSpec, PitchExampleNamesThePhugoidAndTheShortPeriod) {
+  const SpecAnalysis a =
+      AnalyzeLoopSpec(Model747(), LoadLoopSpec(DataFile("loops/b747-pitch-attitude.yaml")));
+  std::vector<const NamedPole*> pairs;
+  for (const NamedPole& p : a.poles)
+    if (p.pole.imag() > 0.0) pairs.push_back(&p);
+  ASSERT_EQ(pairs.size(), 2u);
+  const NamedPole &slow = *pairs[0], &fast = *pairs[1];  // slowest-decaying first
+  EXPECT_EQ(slow.name, "phugoid");
+  EXPECT_EQ(fast.name, "short_period");
+  // Physically: the phugoid is an exchange of speed and height at nearly constant incidence,
+  // the short period a pitching at nearly constant speed (notes ch. 5).
+  EXPECT_GT(SpeedToIncidence(a, slow.pole), 1.0);
+  EXPECT_LT(SpeedToIncidence(a, fast.pole), 1.0);
+  EXPECT_LT(std::abs(slow.pole), std::abs(fast.pole));
+  // The real poles: the attitude integral and the two sensors' lags.
+  std::vector<std::string> real;
+  for (const NamedPole& p : a.poles)
+    if (p.pole.imag() == 0.0) real.push_back(p.name);
+  EXPECT_EQ(real, (std::vector<std::string>{"integral elevator<-theta", "lag theta", "lag q"}));
+}
+
+// The yaw damper with roll-attitude hold of data/loops: by continuation from the open loop.
+TEST(LoopSpec, YawDamperRollHoldExampleNamesTheModes) {
+  const SpecAnalysis a =
+      AnalyzeLoopSpec(Model747(), LoadLoopSpec(DataFile("loops/b747-yaw-damper-roll-hold.yaml")));
+  EXPECT_EQ(PairNames(a), (std::vector<std::string>{"PAIRS"}));
+  std::vector<std::string> all;
+  for (const NamedPole& p : a.poles) all.push_back(p.name);
+  EXPECT_EQ(all, (std::vector<std::string>{"ALL"}));
+}
+
+// A plant whose control feeds its output directly (E: no output of a spec file has one) makes,
+// with a feedback without lag, the algebraic loop I - k E J H singular at k = 1/2 on the way to
+// the design (the first gain the continuation halves to): no path from k = 0, so the poles are
+// named by their eigenvectors' largest shares, as the one loop does (ClosedLoopModeNamesAt);
+// the design itself (I - E J H = -1) has a solution.
+TEST(LoopSpec, AnAlgebraicLoopOnTheWayFallsBackToTheEigenvectors) {
+  LoopSpec spec = PitchSpec(-0.5, 0.0, 0.0);
+  spec.feedback.pop_back(), spec.controller.pop_back(), spec.step.pop_back();
+  spec.outputs = {"q"};
+  SpecPlant plant = MakeSpecPlant(Model747(), spec);
+  // The element sees -z (e = r - z): I - k E J H = 1 - k E (-kp) = 1 - 2 k with E = 4.
+  plant.E(0, 0) = 4.0;
+  const SpecClosedLoop loop = MakeSpecClosedLoop(plant, spec);
+  SpecPlant half = plant;
+  half.B *= 0.5, half.E *= 0.5;
+  EXPECT_THROW(MakeSpecClosedLoop(half, spec), InputError);
+  std::vector<NamedPole> named;
+  ASSERT_NO_THROW(named = NamePoles(Model747(), plant, spec, loop));
+  std::vector<Complex> poles;
+  for (const NamedPole& p : named) {
+    poles.push_back(p.pole);
+    EXPECT_TRUE(p.name == "short_period" || p.name == "phugoid") << p.name;
+  }
+  ExpectSameRoots(poles, Eig(loop.A), kSameLoop);
+}
+
 // The first line of the InputError of `text`, and that it is the only one.
 std::string ErrorOf(const std::string& text) {
   try {

@@ -485,8 +485,7 @@ void RunLocus(const Options& o, const Case& c, const LoopPlant& plant) {
   if (!(n >= 2 && n <= kMaxRootLocusPoints))
     throw InputError(fmt::format("--locus: N must be 2 to {}, got {:g}", kMaxRootLocusPoints, n));
   const RootLocus locus = ComputeRootLocus(plant, o.design, kmin, kmax, static_cast<int>(n));
-  if (!o.plot.empty())
-    PlotRootLocus(locus, c.aircraft.name + ": " + plant.block.output + " -> " + o.input, o.plot);
+  if (!o.plot.empty()) PlotRootLocus(locus, c.aircraft.name, o.input, plant.block.output, o.plot);
   if (o.common.json)
     std::cout << RootLocusJson(locus, o.input, plant.block.output);
   else if (o.plot != "-")
@@ -573,9 +572,12 @@ void AddLoopCommand(CLI::App& app) {
   locus->excludes(nonlinear)->excludes(disturbance)->excludes(reference);
   cmd->add_option("--duration", o->duration, "Nonlinear run, s (default 30)");
   cmd->add_option("--rate", o->rate, "Nonlinear output samples per second, Hz (default 20)");
-  cmd->callback([o] {
-    if (!o->spec.empty())
-      return RunLoopSpec(o->common, o->trim, {o->spec, o->nonlinear, o->duration, o->rate, o->csv});
+  cmd->callback([o, cmd] {
+    if (!o->spec.empty()) {
+      RejectFlagsWithoutEffect(*cmd, o->nonlinear);
+      return RunLoopSpec(o->common, o->trim,
+                         {o->spec, o->nonlinear, o->duration, o->rate, o->csv, o->plot});
+    }
     if (o->input.empty()) throw CLI::RequiredError("--input");
     if (o->pid.empty()) throw CLI::RequiredError("--pid");
     if ((o->csv == "-") + (o->plot == "-") + o->common.json > 1)

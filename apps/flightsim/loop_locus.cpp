@@ -93,7 +93,8 @@ std::string RootLocusJson(const RootLocus& locus, const std::string& input,
   return json.str() + "\n";
 }
 
-void PlotRootLocus(const RootLocus& locus, const std::string& title, const std::string& path) {
+void PlotRootLocus(const RootLocus& locus, const std::string& aircraft, const std::string& input,
+                   const std::string& output, const std::string& path) {
   PlotPanel panel{fmt::format("root locus, k from {:g} to {:g}: closed-loop poles (1/s)",
                               locus.gains.front(), locus.gains.back()),
                   "Re s (1/s)",
@@ -137,7 +138,7 @@ void PlotRootLocus(const RootLocus& locus, const std::string& title, const std::
   }
   for (const PlotSeries& m : marks) panel.series.push_back(m);
   Plot plot;
-  plot.title = title;
+  plot.title = aircraft + ": " + output + " fed back to " + input;
   plot.panels = {panel};
   DrawPlot(plot, path);
 }

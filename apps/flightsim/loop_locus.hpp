@@ -17,7 +17,10 @@ std::string RootLocusJson(const RootLocus& locus, const std::string& input,
 
 // The complex plane: each branch's poles joined along the gain, its pole at the first gain
 // marked (x), its crossings (filled circles), arrows in the direction of increasing gain, the
-// damping grid of FrameComplexPlane. Drawn on `path` (FILE.svg, FILE.png or -).
-void PlotRootLocus(const RootLocus& locus, const std::string& title, const std::string& path);
+// damping grid of FrameComplexPlane; titled "AIRCRAFT: OUTPUT fed back to INPUT" (the loop
+// runs from the control `input` through the plant to the measured `output` and back). Drawn on
+// `path` (FILE.svg, FILE.png or -).
+void PlotRootLocus(const RootLocus& locus, const std::string& aircraft, const std::string& input,
+                   const std::string& output, const std::string& path);
 
 }  // namespace flightsim::cli

@@ -12,9 +12,11 @@
 
 #include "flightsim/analysis.hpp"
 #include "flightsim/errors.hpp"
+#include "flightsim/inputs.hpp"
 #include "flightsim/loop_spec.hpp"
 #include "loop_json.hpp"
 #include "output_file.hpp"
+#include "plot.hpp"
 #include "response.hpp"
 
 namespace flightsim::cli {
@@ -161,6 +163,33 @@ void WriteJson(const std::string& aircraft, const OperatingPoint& op, const Loop
   std::cout << json.str() << "\n";
 }
 
+// --plot with --nonlinear: the measured outputs (perturbations from trim, SI) and the applied
+// controls (deg; throttle 0..1) against time.
+void PlotRun(const std::string& aircraft, const LoopSpec& spec, const SpecRun& run,
+             const std::string& path) {
+  const std::vector<double>& t = run.simulation.trajectory.t;
+  PlotPanel y{"measured outputs y, perturbation from trim (SI: rad, rad/s, m/s)",
+              "t (s)",
+              "y (SI)",
+              false,
+              {}};
+  for (std::size_t i = 0; i < spec.outputs.size(); ++i)
+    y.series.push_back({spec.outputs[i], t, run.outputs[i], false});
+  PlotPanel u{"controls applied (deg; throttle 0..1)", "t (s)", "control", false, {}};
+  for (const std::string& name : spec.controls) {
+    const int ci = *ControlIndexOf(name);
+    PlotSeries us{name, t, {}, false};
+    for (const ControlVector<double>& cv : run.simulation.controls)
+      us.y.push_back(cv[ci] * (ci == kThrottle ? 1.0 : 1.0 / kDegToRad));
+    u.series.push_back(us);
+  }
+  Plot plot;
+  plot.title = aircraft + ": nonlinear closed loop of the spec";
+  plot.columns = 2;
+  plot.panels = {y, u};
+  DrawPlot(plot, path);
+}
+
 // --nonlinear: the spec's loop around the nonlinear aircraft from trim (CVODE).
 void RunNonlinear(const Case& c, const TrimResult& trim, const LoopSpec& spec,
                   const LoopSpecOptions& o, bool json_output) {
@@ -181,6 +210,7 @@ void RunNonlinear(const Case& c, const TrimResult& trim, const LoopSpec& spec,
     extra.push_back({"saturated", saturated});
     WriteFileAtomically(o.csv, ResponseCsv(run.simulation, extra));
   }
+  if (!o.plot.empty()) PlotRun(c.aircraft.name, spec, run, o.plot);
   const std::size_t samples = run.simulation.trajectory.t.size();
   if (json_output) {
     JsonWriter json;
@@ -192,7 +222,7 @@ void RunNonlinear(const Case& c, const TrimResult& trim, const LoopSpec& spec,
     json.Field("saturated_samples", static_cast<double>(n_sat));
     json.Field("completed", !run.simulation.stop_reason).EndObject();
     std::cout << json.str() << "\n";
-  } else if (o.csv != "-") {
+  } else if (o.csv != "-" && o.plot != "-") {
     std::string finals;
     for (std::size_t i = 0; i < spec.outputs.size(); ++i)
       finals += fmt::format("{}{} {:.6g}", i ? ", " : "", spec.outputs[i], run.outputs[i].back());
@@ -209,8 +239,24 @@ void RunNonlinear(const Case& c, const TrimResult& trim, const LoopSpec& spec,
 
 }  // namespace
 
+void RejectFlagsWithoutEffect(const CLI::App& loop, bool nonlinear) {
+  for (const char* flag :
+       {"--sensor-x", "--derivative-filter", "--derivative-on", "--proportional-on",
+        "--sensor-gain", "--sensor-lag", "--washout", "--actuator-lag", "--sign", "--reference",
+        "--disturbance", "--disturbance-amplitude", "--wmin", "--wmax", "--points", "--locus"})
+    if (loop.count(flag) > 0)
+      throw InputError(std::string(flag) +
+                       ": has no effect with --spec (the spec file describes the loop; its "
+                       "reference is the file's `step`)");
+  for (const char* flag : {"--duration", "--rate"})
+    if (!nonlinear && loop.count(flag) > 0)
+      throw InputError(std::string(flag) + ": with --spec, only with --nonlinear");
+}
+
 void RunLoopSpec(const CommonOptions& common, const TrimOptions& trim,
                  const LoopSpecOptions& options) {
+  if ((options.csv == "-") + (options.plot == "-") + common.json > 1)
+    throw InputError("--csv -, --plot - and --json all write on stdout: choose one");
   const LoopSpec spec = LoadLoopSpec(options.path);
   const Case c = LoadCase(common, trim);
   const OperatingPoint op = OperatingPointOf(c, trim);
@@ -222,6 +268,8 @@ void RunLoopSpec(const CommonOptions& common, const TrimOptions& trim,
     return;
   }
   if (!options.csv.empty()) throw InputError("--csv: with --spec, only with --nonlinear");
+  if (!options.plot.empty())
+    throw InputError("--plot: with --spec, only with --nonlinear (the time history)");
   if (common.json)
     WriteJson(c.aircraft.name, op, spec, a);
   else

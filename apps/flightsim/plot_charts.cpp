@@ -221,6 +221,14 @@ std::string ComplexText(std::complex<double> z) {
                                      std::abs(z.imag()));
 }
 
+// Whether a label at (x, y) would overlap `placed`: a label "ζ 0.3" is about 7 % of a panel's
+// width wide and 5 % of its height tall.
+bool ZetaLabelsCrowd(const PlotLabel& placed, double x, double y, const PlotRange& xr,
+                     const PlotRange& yr) {
+  return std::abs(placed.x - x) < 0.07 * (xr.max - xr.min) &&
+         std::abs(placed.y - y) < 0.05 * (yr.max - yr.min);
+}
+
 }  // namespace
 
 void FrameComplexPlane(PlotPanel& panel, const std::vector<std::complex<double>>& modes,
@@ -254,19 +262,29 @@ void FrameComplexPlane(PlotPanel& panel, const std::vector<std::complex<double>>
   const double reach = 2 * std::hypot(std::max(-xr.min, xr.max), std::max(-yr.min, yr.max));
   PlotSeries lines = Line({}, {}, kGrey, true, true);
   lines.grid = true;
+  std::vector<PlotLabel> zeta_labels;
   for (double zeta : {0.1, 0.2, 0.3, 0.5, 0.7, 0.9}) {
     const double c = std::sqrt(1 - zeta * zeta);
     for (double sign : {1.0, -1.0}) {
       lines.x.insert(lines.x.end(), {0.0, -zeta * reach, NAN});
       lines.y.insert(lines.y.end(), {0.0, sign * c * reach, NAN});
     }
-    // The label where the line leaves the frame (on the side with more room), inset.
-    const double sign = yr.max >= -yr.min ? 1.0 : -1.0;
-    const double t = std::min(xr.min / -zeta, (sign > 0 ? yr.max : yr.min) / (sign * c));
-    if (t > 0)
-      panel.labels.push_back(
-          GridLabel(fmt::format("ζ {:g}", zeta), -0.9 * t * zeta, 0.9 * t * sign * c, "center"));
+    // The label where the line leaves the frame, inset: on the side with more room, else on
+    // the other side, else none where both places crowd a label already placed (the lines of
+    // small ζ leave a tall frame close together near the origin).
+    const double more = yr.max >= -yr.min ? 1.0 : -1.0;
+    for (double sign : {more, -more}) {
+      const double t = std::min(xr.min / -zeta, (sign > 0 ? yr.max : yr.min) / (sign * c));
+      if (!(t > 0)) continue;
+      const double x = -0.9 * t * zeta, y = 0.9 * t * sign * c;
+      if (std::none_of(zeta_labels.begin(), zeta_labels.end(),
+                       [&](const PlotLabel& l) { return ZetaLabelsCrowd(l, x, y, xr, yr); })) {
+        zeta_labels.push_back(GridLabel(fmt::format("ζ {:g}", zeta), x, y, "center"));
+        break;
+      }
+    }
   }
+  panel.labels.insert(panel.labels.end(), zeta_labels.begin(), zeta_labels.end());
   grid.push_back(lines);
   if (xr.min < 0) {
     const double outer = std::hypot(xr.min, std::max(-yr.min, yr.max));

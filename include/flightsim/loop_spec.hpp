@@ -102,7 +102,7 @@ struct SpecNyquist {
 
 struct NamedPole {
   std::complex<double> pole;
-  std::string name;  // the open-loop mode or compensator state with the largest share
+  std::string name;  // the open-loop mode or compensator state its branch comes from
 };
 
 struct SpecLoopMargins {
@@ -123,11 +123,14 @@ struct SpecAnalysis {
 };
 SpecAnalysis AnalyzeLoopSpec(const LinearizedAircraft& model, const LoopSpec& spec);
 
-// Names each closed-loop pole after the open-loop mode (modes.hpp's names, from the plant part
-// of its eigenvector in the open-loop modal coordinates) or compensator state with the largest
-// share of its eigenvector.
+// Names each closed-loop pole after the open-loop mode (modes.hpp's names) or compensator
+// state it comes from: followed along the gain k that scales every controller gain, from k = 0
+// (the plant and the compensator apart) to the design k = 1, as the one loop's
+// ClosedLoopModeNamesAt (loop.hpp). Where a gain on the way makes an algebraic loop (I - k E J H
+// singular), each pole is named after the open-loop mode or compensator state with the largest
+// share of its eigenvector in the open-loop modal coordinates.
 std::vector<NamedPole> NamePoles(const LinearizedAircraft& model, const SpecPlant& plant,
-                                 const SpecClosedLoop& loop);
+                                 const LoopSpec& spec, const SpecClosedLoop& loop);
 
 // The nonlinear closed loop of the spec in one CVODE run from `trim` (the 12 aircraft states,
 // then the compensator's), the reference steps of spec.step at t = 0. As SimulateClosedLoop
