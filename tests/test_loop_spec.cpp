@@ -266,14 +266,18 @@ TEST(LoopSpec, PitchExampleNamesThePhugoidAndTheShortPeriod) {
   EXPECT_EQ(real, (std::vector<std::string>{"integral elevator<-theta", "lag theta", "lag q"}));
 }
 
-// The yaw damper with roll-attitude hold of data/loops: by continuation from the open loop.
+// The yaw damper with roll-attitude hold of data/loops: by continuation from the open loop, the
+// roll hold's slow pair (-0.087 +- 0.103i) is the spiral the loop has merged with the roll
+// integral, the fast pair (-0.74 +- 0.13i) the roll subsidence merged with the washout, and
+// the Dutch roll keeps its name (named by shares, the integral and a second dutch_roll).
 TEST(LoopSpec, YawDamperRollHoldExampleNamesTheModes) {
   const SpecAnalysis a =
       AnalyzeLoopSpec(Model747(), LoadLoopSpec(DataFile("loops/b747-yaw-damper-roll-hold.yaml")));
-  EXPECT_EQ(PairNames(a), (std::vector<std::string>{"PAIRS"}));
+  EXPECT_EQ(PairNames(a), (std::vector<std::string>{"spiral", "dutch_roll", "roll"}));
   std::vector<std::string> all;
   for (const NamedPole& p : a.poles) all.push_back(p.name);
-  EXPECT_EQ(all, (std::vector<std::string>{"ALL"}));
+  EXPECT_EQ(all, (std::vector<std::string>{"spiral", "spiral", "dutch_roll", "dutch_roll", "roll",
+                                           "roll", "lag phi", "lag r"}));
 }
 
 // A plant whose control feeds its output directly (E: no output of a spec file has one) makes,
