@@ -192,7 +192,7 @@ Eigen::Vector3d ReadDavemlMassProperties(const FileReader& reader, const MapRead
 
 std::shared_ptr<const DavemlAerodynamics> ReadDavemlAerodynamics(const FileReader& reader,
                                                                  const MapReader& map,
-                                                                 const Eigen::Vector3d& cg_wrt_mrc,
+                                                                 const Eigen::Vector3d& cg_from_mrc,
                                                                  Aircraft& ac) {
   static constexpr std::array<std::string_view, DavemlAerodynamics::kNumOutputs> kNames = {
       "CX", "CY", "CZ", "Cl", "Cm", "Cn"};
@@ -200,7 +200,7 @@ std::shared_ptr<const DavemlAerodynamics> ReadDavemlAerodynamics(const FileReade
   std::shared_ptr<const daveml::Model> model = LoadReferenced(reader, map, ac, aero->file);
   aero->bound = BindInputs(reader, map, model, aero->file, false);
   aero->outputs = BindOutputs(reader, map, *model, aero->file, kNames, kNames.size());
-  aero->cg_wrt_mrc = cg_wrt_mrc;
+  aero->cg_from_mrc = cg_from_mrc;
   return aero;
 }
 

@@ -14,14 +14,15 @@ namespace flightsim::detail {
 
 // `mass_properties` (the map at root key mass_properties): mass, inertia and the centre of mass
 // from the moment reference centre, evaluated once with constant inputs. Sets ac.mass,
-// ac.inertia and returns the offset (body axes, m) for the aerodynamics.
+// ac.inertia and returns cg_from_mrc (body axes, m: the outputs cg_x, cg_y, cg_z) for the
+// aerodynamics.
 Eigen::Vector3d ReadDavemlMassProperties(const FileReader& reader, const MapReader& map,
                                          Aircraft& ac);
 
-// `aerodynamics` with a `daveml` key; cg_wrt_mrc from ReadDavemlMassProperties (else 0).
+// `aerodynamics` with a `daveml` key; cg_from_mrc from ReadDavemlMassProperties (else 0).
 std::shared_ptr<const DavemlAerodynamics> ReadDavemlAerodynamics(const FileReader& reader,
                                                                  const MapReader& map,
-                                                                 const Eigen::Vector3d& cg_wrt_mrc,
+                                                                 const Eigen::Vector3d& cg_from_mrc,
                                                                  Aircraft& ac);
 
 // `propulsion` with a `daveml` key.

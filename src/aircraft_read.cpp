@@ -74,7 +74,7 @@ Propulsion ReadPropulsion(const FileReader& reader, const MapReader& root, Aircr
 }
 
 Aerodynamics ReadAerodynamics(const FileReader& reader, const MapReader& root,
-                              const Eigen::Vector3d& cg_wrt_mrc, Aircraft& ac) {
+                              const Eigen::Vector3d& cg_from_mrc, Aircraft& ac) {
   const MapReader map = root.SubMap("aerodynamics");
   Aerodynamics aero;
   if (map.Has("tables")) {
@@ -86,7 +86,7 @@ Aerodynamics ReadAerodynamics(const FileReader& reader, const MapReader& root,
     RefuseWith(
         reader, map, "daveml",
         {"reference_mach", "from_configuration", "lift", "drag", "pitch", "side", "roll", "yaw"});
-    aero.daveml = ReadDavemlAerodynamics(reader, map, cg_wrt_mrc, ac);
+    aero.daveml = ReadDavemlAerodynamics(reader, map, cg_from_mrc, ac);
   } else {
     RefuseMappingWithoutDaveml(reader, map);
   }
@@ -195,13 +195,13 @@ Aircraft ReadAircraftBlocks(const FileReader& reader, const MapReader& root) {
   }
   root.ReadNumbers(ac);
   // mass and inertia, or mass_properties from a DAVE-ML model.
-  Eigen::Vector3d cg_wrt_mrc = Eigen::Vector3d::Zero();
+  Eigen::Vector3d cg_from_mrc = Eigen::Vector3d::Zero();
   if (root.Has("mass_properties")) {
     for (const char* key : {"mass", "inertia"})
       if (root.Has(key))
         reader.Fail(root.KeyLine(key), key,
                     "not allowed with mass_properties (the model gives it)");
-    cg_wrt_mrc = ReadDavemlMassProperties(reader, root.SubMap("mass_properties"), ac);
+    cg_from_mrc = ReadDavemlMassProperties(reader, root.SubMap("mass_properties"), ac);
   } else {
     if (!root.Has("mass")) root.FailMissing("mass");
     root.SubMap("inertia").ReadNumbers(ac.inertia);
@@ -209,7 +209,7 @@ Aircraft ReadAircraftBlocks(const FileReader& reader, const MapReader& root) {
   root.SubMap("geometry").ReadNumbers(ac.geometry);
   if (root.Has("propulsion")) ac.propulsion = ReadPropulsion(reader, root, ac);
   if (root.Has("configuration")) ac.configuration = ReadConfiguration(root);
-  if (root.Has("aerodynamics")) ac.aerodynamics = ReadAerodynamics(reader, root, cg_wrt_mrc, ac);
+  if (root.Has("aerodynamics")) ac.aerodynamics = ReadAerodynamics(reader, root, cg_from_mrc, ac);
   if (root.Has("controls")) ac.controls = ReadControls(root);
   if (root.Has("flying_qualities")) ac.flying_qualities = ReadFlyingQualities(reader, root);
   if (root.Has("stability_derivatives")) ac.stability_derivatives = ReadStabilityDerivatives(root);

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <optional>
 #include <stdexcept>
 
@@ -87,6 +88,32 @@ KeyRule Other(std::string_view key, KeyKind kind, std::string_view default_text,
   return r;
 }
 
+// Keys alike but for their names (the build-up's sub-blocks, the tables' coefficient lists).
+std::vector<KeyRule> Alike(std::initializer_list<std::string_view> keys, KeyKind kind,
+                           std::string_view default_text, std::string_view meaning,
+                           std::string_view unit = "") {
+  std::vector<KeyRule> rules;
+  for (std::string_view key : keys)
+    rules.push_back(Other(key, kind, default_text, meaning, {}, unit));
+  return rules;
+}
+
+// The keys of one block from parts, in order.
+std::vector<KeyRule> Join(std::initializer_list<std::vector<KeyRule>> parts) {
+  std::vector<KeyRule> rules;
+  for (const std::vector<KeyRule>& part : parts)
+    rules.insert(rules.end(), part.begin(), part.end());
+  return rules;
+}
+
+// A block's DAVE-ML model instead of its own terms: the model file, its inputs and its outputs.
+std::vector<KeyRule> DavemlModel(std::string_view model, std::string_view outputs) {
+  return {Other("daveml", KeyKind::kString, "none", model),
+          Other("inputs", KeyKind::kMap, "with `daveml`",
+                "model input -> flight quantity or constant (see DAVE-ML references)"),
+          Other("outputs", KeyKind::kMap, "with `daveml`", outputs)};
+}
+
 using A = Aerodynamics;
 using D = StabilityDerivatives;
 
@@ -147,25 +174,23 @@ std::vector<BlockSchema> BuildSchema() {
                "span")}});
   s.push_back(
       {"propulsion",
-       {Other("engines", KeyKind::kList, "required without `daveml`",
-              "list of engines `{max_thrust, position, angle}`; `[]`: none (a glider)"),
-        Other("daveml", KeyKind::kString, "none",
-              "a DAVE-ML thrust model (path from the aircraft file) instead of `engines`"),
-        Other("inputs", KeyKind::kMap, "with `daveml`",
-              "model input -> flight quantity or constant (see DAVE-ML references)"),
-        Other("outputs", KeyKind::kMap, "with `daveml`",
-              "model output -> `Fx` (required), `Fy`, `Fz`, `L`, `M`, `N`"),
-        Number("density_exponent", &Propulsion::density_exponent, "0",
-               {Within(0.0, 2.0, "about 0.7 for a jet, 1 for a piston engine")}, "",
-               "n of the thrust lapse (rho/rho0)^n"),
-        Number("speed_exponent", &Propulsion::speed_exponent, "0",
-               {Within(-2.0, 2.0, "0 constant thrust, -1 constant power")}, "", "m of (V/V_ref)^m"),
-        Number("reference_speed", &Propulsion::reference_speed,
-               "required where `speed_exponent` is not 0",
-               {Positive("must be > 0 m/s"), kSpeedRange}, "m/s", "V_ref"),
-        Other("angular_momentum", KeyKind::kVector3, "[0, 0, 0]",
-              "h* of spinning rotors, body axes (notes eq. 2.7)",
-              {Within(-1e7, 1e7, "a 747's four rotors hold about 1e5")}, "kg m^2/s")}});
+       Join(
+           {{Other("engines", KeyKind::kList, "required without `daveml`",
+                   "list of engines `{max_thrust, position, angle}`; `[]`: none (a glider)")},
+            DavemlModel("a DAVE-ML thrust model (path from the aircraft file) instead of `engines`",
+                        "model output -> `Fx` (required), `Fy`, `Fz`, `L`, `M`, `N`"),
+            {Number("density_exponent", &Propulsion::density_exponent, "0",
+                    {Within(0.0, 2.0, "about 0.7 for a jet, 1 for a piston engine")}, "",
+                    "n of the thrust lapse (rho/rho0)^n"),
+             Number("speed_exponent", &Propulsion::speed_exponent, "0",
+                    {Within(-2.0, 2.0, "0 constant thrust, -1 constant power")}, "",
+                    "m of (V/V_ref)^m"),
+             Number("reference_speed", &Propulsion::reference_speed,
+                    "required where `speed_exponent` is not 0",
+                    {Positive("must be > 0 m/s"), kSpeedRange}, "m/s", "V_ref"),
+             Other("angular_momentum", KeyKind::kVector3, "[0, 0, 0]",
+                   "h* of spinning rotors, body axes (notes eq. 2.7)",
+                   {Within(-1e7, 1e7, "a 747's four rotors hold about 1e5")}, "kg m^2/s")}})});
   s.push_back(
       {"propulsion.engines[]",
        {Number("max_thrust", &Engine::max_thrust, "required",
@@ -175,31 +200,24 @@ std::vector<BlockSchema> BuildSchema() {
               {kBodyPosition}, "m"),
         Number("angle", &Engine::angle, "0", {kAngle}, "rad",
                "thrust line tilted up from x_B (thrust z component = -T sin angle)")}});
-  s.push_back({"aerodynamics",
-               {Number("reference_mach", &A::reference_mach,
-                       "required where any of `CLM`, `CDM`, `CmM` is not 0",
-                       {NonNegative("must be >= 0"), Within(0.0, 5.0, "the Mach terms are linear")},
-                       "", "M_ref of the Mach terms"),
-                Number("alpha_max", &A::alpha_max, "none",
-                       {{{0.0, kHalfPi, true, true}, "must be in (0, pi/2) rad", ""}}, "rad",
-                       "validity of the model (stall); trim beyond it fails"),
-                Other("from_configuration", KeyKind::kBool, "false",
-                      "every term the file does not give is the `configuration`'s estimate"),
-                Other("daveml", KeyKind::kString, "none",
-                      "a DAVE-ML aerodynamic model (path from the aircraft file) instead of the "
-                      "build-up terms"),
-                Other("inputs", KeyKind::kMap, "with `daveml`",
-                      "model input -> flight quantity or constant (see DAVE-ML references)"),
-                Other("outputs", KeyKind::kMap, "with `daveml`",
-                      "model output -> `CX`, `CY`, `CZ`, `Cl`, `Cm`, `Cn` (all required)"),
-                Other("tables", KeyKind::kMap, "none",
-                      "coefficient tables instead of the build-up terms (see Tables)"),
-                Other("lift", KeyKind::kMap, "none", "below"),
-                Other("drag", KeyKind::kMap, "none", "below"),
-                Other("pitch", KeyKind::kMap, "none", "below"),
-                Other("side", KeyKind::kMap, "none", "below"),
-                Other("roll", KeyKind::kMap, "none", "below"),
-                Other("yaw", KeyKind::kMap, "none", "below")}});
+  s.push_back(
+      {"aerodynamics",
+       Join({{Number("reference_mach", &A::reference_mach,
+                     "required where any of `CLM`, `CDM`, `CmM` is not 0",
+                     {NonNegative("must be >= 0"), Within(0.0, 5.0, "the Mach terms are linear")},
+                     "", "M_ref of the Mach terms"),
+              Number("alpha_max", &A::alpha_max, "none",
+                     {{{0.0, kHalfPi, true, true}, "must be in (0, pi/2) rad", ""}}, "rad",
+                     "validity of the model (stall); trim beyond it fails"),
+              Other("from_configuration", KeyKind::kBool, "false",
+                    "every term the file does not give is the `configuration`'s estimate")},
+             DavemlModel("a DAVE-ML aerodynamic model (path from the aircraft file) instead of "
+                         "the build-up terms",
+                         "model output -> `CX`, `CY`, `CZ`, `Cl`, `Cm`, `Cn` (all required)"),
+             {Other("tables", KeyKind::kMap, "none",
+                    "coefficient tables instead of the build-up terms (see Tables)")},
+             Alike({"lift", "drag", "pitch", "side", "roll", "yaw"}, KeyKind::kMap, "none",
+                   "below")})});
   s.push_back(
       {"aerodynamics.lift",
        {Coefficient("CL0", &A::CL0), Coefficient("CLa", &A::CLa), Coefficient("CLadot", &A::CLadot),
@@ -230,20 +248,16 @@ std::vector<BlockSchema> BuildSchema() {
         Coefficient("Cnda", &A::Cnda), Coefficient("Cndr", &A::Cndr)}});
   s.push_back(
       {"aerodynamics.tables",
-       {Other("axes", KeyKind::kChoice, "required",
-              "`body`: CX CY CZ Cl Cm Cn, body-axis rates; `stability`: CL CD CY Cl Cm Cn in the "
-              "stability axes of alpha, stability-axis rates"),
-        Other("cg_from_mrc", KeyKind::kVector3, "[0, 0, 0]",
-              "`[x, y, z]` the centre of mass from the moment reference centre, body axes",
-              {kBodyPosition}, "m"),
-        Other("CX", KeyKind::kList, "with `axes: body`", "tables summed (below)"),
-        Other("CZ", KeyKind::kList, "with `axes: body`", "tables summed"),
-        Other("CL", KeyKind::kList, "with `axes: stability`", "tables summed"),
-        Other("CD", KeyKind::kList, "with `axes: stability`", "tables summed"),
-        Other("CY", KeyKind::kList, "required", "tables summed"),
-        Other("Cl", KeyKind::kList, "required", "tables summed"),
-        Other("Cm", KeyKind::kList, "required", "tables summed"),
-        Other("Cn", KeyKind::kList, "required", "tables summed")}});
+       Join({{Other("axes", KeyKind::kChoice, "required",
+                    "`body`: CX CY CZ Cl Cm Cn, body-axis rates; `stability`: CL CD CY Cl Cm Cn in "
+                    "the stability axes of alpha, stability-axis rates"),
+              Other("cg_from_mrc", KeyKind::kVector3, "[0, 0, 0]",
+                    "`[x, y, z]` the centre of mass from the moment reference centre, body axes",
+                    {kBodyPosition}, "m"),
+              Other("CX", KeyKind::kList, "with `axes: body`", "tables summed (below)")},
+             Alike({"CZ"}, KeyKind::kList, "with `axes: body`", "tables summed"),
+             Alike({"CL", "CD"}, KeyKind::kList, "with `axes: stability`", "tables summed"),
+             Alike({"CY", "Cl", "Cm", "Cn"}, KeyKind::kList, "required", "tables summed")})});
   s.push_back(
       {"aerodynamics.tables.*[]",
        {Other("breakpoints", KeyKind::kMap, "required",
@@ -259,15 +273,13 @@ std::vector<BlockSchema> BuildSchema() {
   {
     const char* const kBreakpoints = "strictly increasing, at least 2";
     s.push_back({"aerodynamics.tables.*[].breakpoints",
-                 {Other("alpha", KeyKind::kList, "none", kBreakpoints, {}, "rad"),
-                  Other("beta", KeyKind::kList, "none", kBreakpoints, {}, "rad"),
-                  Other("mach", KeyKind::kList, "none", kBreakpoints),
-                  Other("elevator", KeyKind::kList, "none", kBreakpoints, {}, "rad"),
-                  Other("aileron", KeyKind::kList, "none", kBreakpoints, {}, "rad"),
-                  Other("rudder", KeyKind::kList, "none", kBreakpoints, {}, "rad"),
-                  Other("p_hat", KeyKind::kList, "none", "p b/2V; strictly increasing"),
-                  Other("q_hat", KeyKind::kList, "none", "q c/2V; strictly increasing"),
-                  Other("r_hat", KeyKind::kList, "none", "r b/2V; strictly increasing")}});
+                 Join({Alike({"alpha", "beta"}, KeyKind::kList, "none", kBreakpoints, "rad"),
+                       Alike({"mach"}, KeyKind::kList, "none", kBreakpoints),
+                       Alike({"elevator", "aileron", "rudder"}, KeyKind::kList, "none",
+                             kBreakpoints, "rad"),
+                       {Other("p_hat", KeyKind::kList, "none", "p b/2V; strictly increasing"),
+                        Other("q_hat", KeyKind::kList, "none", "q c/2V; strictly increasing"),
+                        Other("r_hat", KeyKind::kList, "none", "r b/2V; strictly increasing")}})});
   }
   s.push_back(
       {"stability_derivatives",

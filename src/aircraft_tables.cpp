@@ -209,8 +209,8 @@ std::shared_ptr<const TablesAerodynamics> ReadAerodynamicTables(const FileReader
     if (std::find(set.begin(), set.end(), other) == set.end() && t.Has(other))
       reader.Fail(t.KeyLine(other), t.Child(other), "not in this set (" + set_text + ")");
   if (const YamlNode* cg = t.Find("cg_from_mrc"))
-    out->cg_wrt_mrc = reader.ReadVector3(*cg, t.Child("cg_from_mrc"), t.KeyLine("cg_from_mrc"),
-                                         t.block().Rule("cg_from_mrc"));
+    out->cg_from_mrc = reader.ReadVector3(*cg, t.Child("cg_from_mrc"), t.KeyLine("cg_from_mrc"),
+                                          t.block().Rule("cg_from_mrc"));
 
   // Every table read (and checked) before any is compiled.
   std::array<std::vector<Term>, A::kNumCoefficients> terms;

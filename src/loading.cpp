@@ -91,13 +91,13 @@ Aircraft AircraftAtLoading(const Aircraft& aircraft, const Loading& loading) {
     // centre of mass exactly (DavemlAeroCoefficients), so only the offset moves: x aft is -x
     // along body x.
     auto moved = std::make_shared<DavemlAerodynamics>(*ac.aerodynamics->daveml);
-    moved->cg_wrt_mrc.x() -= x;
+    moved->cg_from_mrc.x() -= x;
     ac.aerodynamics->daveml = std::move(moved);
   }
   if (ac.aerodynamics->tables) {
     // The same for tables about a moment reference centre.
     auto moved = std::make_shared<TablesAerodynamics>(*ac.aerodynamics->tables);
-    moved->cg_wrt_mrc.x() -= x;
+    moved->cg_from_mrc.x() -= x;
     ac.aerodynamics->tables = std::move(moved);
   }
   for (Engine& e : ac.propulsion.engines) e.position.x() += x;

@@ -26,6 +26,17 @@ inline std::string ReadAll(const std::string& path) {
   return ss.str();
 }
 
+// `text` with its first `from` replaced by `to`, for the tests that mutate a good file into a bad
+// one; a test failure (and `text` unchanged) where `text` has no `from`.
+inline std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "no '" << from << "' in the text to mutate";
+    return text;
+  }
+  return text.replace(at, from.size(), to);
+}
+
 // `args` is passed to the shell after the executable; stdout and stderr go to temporary files.
 inline CliResult RunCli(const std::string& args) {
   static int counter = 0;
@@ -43,14 +54,25 @@ inline CliResult RunCli(const std::string& args) {
   return r;
 }
 
-// A failing run: exit `status`, one line on stderr holding `message`, nothing on stdout.
-inline void ExpectCliError(const std::string& args, int status, const std::string& message) {
+// A failing run: exit `status`, one line on stderr holding `message`, nothing on stdout. Returns
+// the run, for a caller's further checks.
+inline CliResult ExpectCliError(const std::string& args, int status, const std::string& message) {
   const CliResult r = RunCli(args);
   EXPECT_EQ(r.status, status) << args << "\n" << r.err;
   EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << args << "\n" << r.err;  // one line
   EXPECT_TRUE(r.out.empty()) << args << "\n" << r.out;                     // no partial answer
+  return r;
 }
+
+// One row of a table of failing runs, checked by ExpectCliError.
+struct CliErrorCase {
+  std::string args;     // after `flightsim`
+  int status;           // 1 bad input, 2 no solution
+  std::string message;  // substring of the one stderr line
+};
+
+inline void PrintTo(const CliErrorCase& c, std::ostream* os) { *os << c.args; }
 
 // The numbers of a CSV text, one vector per row after the header line.
 inline std::vector<std::vector<double>> ParseCsv(const std::string& text) {

@@ -12,6 +12,23 @@
 
 namespace flightsim::testing {
 
+// The state of a Jacobian check: airspeed V (m/s), alpha and beta (rad), `height` (m) above the
+// environment's reference altitude (z = -height), and every rate and attitude nonzero (p 0.11,
+// q 0.07, r -0.05 rad/s, phi 0.2, theta 0.1 rad) so that no chain-rule term of the state
+// derivative is multiplied by zero.
+inline StateVector<double> JacobianCheckState(double V, double alpha, double beta, double height) {
+  using std::cos;
+  using std::sin;
+  StateVector<double> x = StateVector<double>::Zero();
+  x[kU] = V * cos(alpha) * cos(beta);
+  x[kV] = V * sin(beta);
+  x[kW] = V * sin(alpha) * cos(beta);
+  x[kP] = 0.11, x[kQ] = 0.07, x[kR] = -0.05;
+  x[kPhi] = 0.2, x[kTheta] = 0.1;
+  x[kZ] = -height;
+  return x;
+}
+
 // Step h = 1e-6 max(1, |z_j|); each derivative must agree to 1e-6 max(1, |central difference|)
 // (the callers justify that tolerance at their state).
 inline void ExpectJetJacobianMatchesCentralDifferences(const Aircraft& ac,

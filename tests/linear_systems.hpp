@@ -4,12 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
 #include <complex>
 #include <functional>
 #include <vector>
 
+#include "flightsim/loop.hpp"
 #include "flightsim/state_space.hpp"
 
 namespace flightsim::testing {
@@ -22,6 +24,12 @@ inline std::complex<double> DirectG(const StateSpace& ss, std::complex<double> s
   if (n == 0) return ss.D;
   const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(n, n) - ss.A.cast<Complex>();
   return (ss.C.cast<Complex>() * M.partialPivLu().solve(ss.B.cast<Complex>())).value() + ss.D;
+}
+
+// The eigenvalues of a real square matrix (Eigen's EigenSolver, without eigenvectors).
+inline std::vector<std::complex<double>> Eig(const Eigen::MatrixXd& M) {
+  Eigen::EigenSolver<Eigen::MatrixXd> es(M, false);
+  return {es.eigenvalues().data(), es.eigenvalues().data() + es.eigenvalues().size()};
 }
 
 // Every root of `a` has one of `b` within tol * max(1, |root|), paired one to one.
@@ -57,6 +65,15 @@ inline StateSpace Etkin747Elevator(int output_state) {
   return ss;
 }
 
+// The pitch-attitude hold of docs/cli/loop.md on Etkin747Elevator(3): PID -2, -0.5, -1 and an
+// actuator lag of 0.1 s.
+inline LoopDesign PitchAttitudeHold() {
+  LoopDesign d;
+  d.kp = -2.0, d.ki = -0.5, d.kd = -1.0;
+  d.actuator_lag = 0.1;
+  return d;
+}
+
 // omega_n^2 / (s^2 + 2 zeta omega_n s + omega_n^2) in companion form.
 inline StateSpace SecondOrder(double omega_n, double zeta) {
   StateSpace ss;
@@ -83,6 +100,23 @@ inline StateSpace Companion(const std::vector<double>& num, const std::vector<do
   for (size_t k = 0; k < num.size(); ++k) ss.C(num.size() - 1 - k) = num[k];
   return ss;
 }
+
+// x' = A x as a system for Integrate (integrator.hpp); without Jacobian() the integrator takes
+// CVODE's difference quotients of f.
+struct LinearOde {
+  Eigen::MatrixXd A;
+  int Size() const { return static_cast<int>(A.rows()); }
+  void Rhs(double, const double* x, double* f) const {
+    Eigen::Map<Eigen::VectorXd>(f, Size()) = A * Eigen::Map<const Eigen::VectorXd>(x, Size());
+  }
+};
+
+// The same with its exact Jacobian.
+struct LinearOdeWithJacobian : LinearOde {
+  void Jacobian(double, const double*, double* J) const {
+    Eigen::Map<Eigen::MatrixXd>(J, Size(), Size()) = A;
+  }
+};
 
 // y at t = 0, h, 2h, ... (samples times `substeps` RK4 steps each) from x(0) = x0.
 inline std::vector<double> IntegrateRk4(const StateSpace& ss, const Eigen::VectorXd& x0,

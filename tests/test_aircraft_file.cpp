@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.hpp"
 #include "flightsim/aircraft.hpp"
 #include "flightsim/aircraft_file.hpp"
 #include "flightsim/errors.hpp"
@@ -315,11 +316,7 @@ struct BadCase {
   std::string expected;  // substring of the message, starting with "t.yaml:LINE: PATH: "
 };
 
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  if (at == std::string::npos) return "REPLACE FAILED: " + from;
-  return text.replace(at, from.size(), to);
-}
+using testing::Replace;
 
 const std::vector<BadCase>& BadCases() {
   static const std::vector<BadCase> cases = {

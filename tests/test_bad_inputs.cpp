@@ -21,15 +21,7 @@ std::string Bad(const std::string& name) {
   return std::string(FLIGHTSIM_TEST_DATA_DIR) + "/bad/" + name;
 }
 
-struct BadInput {
-  std::string args;     // after `flightsim`
-  int status;           // 1 bad input, 2 no solution
-  std::string message;  // substring of the one stderr line
-};
-
-void PrintTo(const BadInput& c, std::ostream* os) { *os << c.args; }
-
-std::vector<BadInput> Cases() {
+std::vector<CliErrorCase> Cases() {
   const std::string navion = " " + Data("navion.yaml");
   const std::string b747 = " " + Data("b747-cruise.yaml");
   return {
@@ -186,17 +178,12 @@ std::vector<BadInput> Cases() {
   };
 }
 
-class BadInputs : public ::testing::TestWithParam<BadInput> {};
+class BadInputs : public ::testing::TestWithParam<CliErrorCase> {};
 
 TEST_P(BadInputs, OneLineOnStderrTheStatusAndNothingOnStdout) {
-  const BadInput& c = GetParam();
-  const CliResult r = RunCli(c.args);
-  EXPECT_EQ(r.status, c.status) << r.err;
+  const CliErrorCase& c = GetParam();
+  const CliResult r = ExpectCliError(c.args, c.status, c.message);
   EXPECT_EQ(r.err.rfind("flightsim: ", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find(c.message), std::string::npos)
-      << "stderr:   " << r.err << "expected: " << c.message;
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;  // exactly one line
-  EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
 INSTANTIATE_TEST_SUITE_P(Table, BadInputs, ::testing::ValuesIn(Cases()));
@@ -225,13 +212,10 @@ TEST(BadInputsSimulation, LeavingTheValidityLeavesNoOutput) {
   const std::string csv =
       ::testing::TempDir() + "flightsim_stop_" + std::to_string(::getpid()) + ".csv";
   std::remove(csv.c_str());
-  const CliResult r = RunCli("step " + Data("navion.yaml") +
-                             " --altitude 100 --input elevator --amplitude 3 --csv " + csv);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("flightsim: left the model's validity at t = "), std::string::npos) << r.err;
+  const CliResult r = ExpectCliError(
+      "step " + Data("navion.yaml") + " --altitude 100 --input elevator --amplitude 3 --csv " + csv,
+      2, "flightsim: left the model's validity at t = ");
   EXPECT_NE(r.err.find("altitude below 0 m (ground)"), std::string::npos) << r.err;
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
-  EXPECT_TRUE(r.out.empty()) << r.out;
   EXPECT_FALSE(std::ifstream(csv).good());
 }
 

@@ -53,18 +53,6 @@ TEST(CliResponse, SummaryJsonAndStats) {
     EXPECT_NE(json.out.find(key), std::string::npos) << key;
 }
 
-// Exit 2 is no answer: nothing is written (the crossing is checked at library level).
-TEST(CliResponse, LeavingTheValidityStopsWithStatus2AndNoCsv) {
-  const std::string csv = ::testing::TempDir() + "navion_ground.csv";
-  std::remove(csv.c_str());
-  const CliResult r = RunCli("step " + Data("navion.yaml") +
-                             " --altitude 100 --input elevator --amplitude 3 --csv " + csv);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("left the model's validity at t = "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("altitude below 0 m (ground)"), std::string::npos) << r.err;
-  EXPECT_FALSE(std::ifstream(csv).good());
-}
-
 // A tolerance CVODE cannot meet (it failed with CV_TOO_MUCH_ACC, exit 2) is now refused as
 // input; the integrator's own failures are tested in test_integrator.cpp.
 TEST(CliResponse, ToleranceBelowRoundingIsRefusedAsInput) {
@@ -317,24 +305,24 @@ TEST(CliResponse, PlotsReadAsAReport) {
 }
 
 TEST(CliResponse, BadInputIsStatus1WithAClearMessage) {
-  const std::string b747 = Data("b747-cruise.yaml");
+  const std::string b747 = " " + Data("b747-cruise.yaml");
+  const std::string step = "step" + b747, elevator = step + " --input elevator --amplitude 1";
   const std::string bad_csv = ::testing::TempDir() + "bad_controls.csv";
   std::ofstream(bad_csv) << "t,elevator\n0,0\n1,x\n";
   const struct {
     std::string args, message;
   } cases[] = {
-      {"step " + b747 + " --input flaps --amplitude 1", "unknown control 'flaps'"},
-      {"step " + b747 + " --input elevator", "--amplitude"},
-      {"step " + b747 + " --input throttle --amplitude 0.5", "throttle: trim 0.661131"},
-      {"step " + b747 + " --input elevator --amplitude 1 --rate 0", "rate must be > 0"},
-      {"step " + b747 + " --input elevator --amplitude 1 --rtol 0",
-       "--rtol must be in [1e-14, 0.001]"},
-      {"step " + b747 + " --input elevator --amplitude 1 --duration -1", "--duration must be > 0"},
-      {"impulse " + b747 + " --input elevator --amplitude 1 --width 0", "--width must be > 0"},
-      {"step " + b747 + " --input elevator --amplitude 1 --plot a.pdf", "must end in .svg"},
-      {"step " + b747 + " --input elevator --amplitude 1 --csv - --json", "choose one"},
-      {"sim " + b747 + " --inputs " + bad_csv, bad_csv + ":3: elevator: 'x'"},
-      {"sim " + b747 + " --inputs /nonexistent.csv", "/nonexistent.csv: cannot open"},
+      {step + " --input flaps --amplitude 1", "unknown control 'flaps'"},
+      {step + " --input elevator", "--amplitude"},
+      {step + " --input throttle --amplitude 0.5", "throttle: trim 0.661131"},
+      {elevator + " --rate 0", "rate must be > 0"},
+      {elevator + " --rtol 0", "--rtol must be in [1e-14, 0.001]"},
+      {elevator + " --duration -1", "--duration must be > 0"},
+      {"impulse" + b747 + " --input elevator --amplitude 1 --width 0", "--width must be > 0"},
+      {elevator + " --plot a.pdf", "must end in .svg"},
+      {elevator + " --csv - --json", "choose one"},
+      {"sim" + b747 + " --inputs " + bad_csv, bad_csv + ":3: elevator: 'x'"},
+      {"sim" + b747 + " --inputs /nonexistent.csv", "/nonexistent.csv: cannot open"},
       {"step " + Data("b747-derivatives.yaml") + " --input elevator --amplitude 1", "aerodynamics"},
   };
   for (const auto& c : cases) ExpectCliError(c.args, 1, c.message);

@@ -36,29 +36,23 @@ TEST(CliTrim, FlagsOverrideTheCondition) {
   EXPECT_EQ(r.out.find("\"density\": 0.3045"), std::string::npos) << r.out;  // override dropped
 }
 
-struct ErrorCase {
-  std::string args;
-  int status;
-  std::string message;
-};
-
 TEST(CliTrim, ErrorsAreOneLineWithTheInterfaceStatus) {
-  const std::string b747 = Data("b747-cruise.yaml");
-  const ErrorCase cases[] = {
-      {"trim " + b747 + " --load-factor 2", 2, "throttle"},
-      {"trim " + b747 + " --speed 120", 2, "alpha_max"},
-      {"trim " + b747 + " --speed 200 --mach 0.6", 1, "excludes"},
-      {"trim " + b747 + " --bank 20 --sideslip 2", 1, "excludes"},
-      {"trim " + b747 + " --altitude 30000", 1, "altitude must be in [0, 20000] m"},
-      {"trim " + b747 + " --speed -10", 1, "speed must be > 0"},
-      {"trim " + b747 + " --mach 1.3", 1, "Mach"},
-      {"trim " + b747 + " --speed fast", 1, "--speed"},
+  const std::string b747 = Data("b747-cruise.yaml"), trim = "trim " + b747 + " ";
+  const CliErrorCase cases[] = {
+      {trim + "--load-factor 2", 2, "throttle"},
+      {trim + "--speed 120", 2, "alpha_max"},
+      {trim + "--speed 200 --mach 0.6", 1, "excludes"},
+      {trim + "--bank 20 --sideslip 2", 1, "excludes"},
+      {trim + "--altitude 30000", 1, "altitude must be in [0, 20000] m"},
+      {trim + "--speed -10", 1, "speed must be > 0"},
+      {trim + "--mach 1.3", 1, "Mach"},
+      {trim + "--speed fast", 1, "--speed"},
       {"trim " + Data("b747-derivatives.yaml"), 1, "needs an `aerodynamics` block"},
       {"trim /nonexistent/plane.yaml", 1, "/nonexistent/plane.yaml"},
       {"trim", 1, "aircraft"},
       {"fly " + b747, 1, "unknown command 'fly'"},
   };
-  for (const ErrorCase& c : cases) ExpectCliError(c.args, c.status, c.message);
+  for (const CliErrorCase& c : cases) ExpectCliError(c.args, c.status, c.message);
 }
 
 }  // namespace

@@ -341,12 +341,8 @@ TEST(ConfigurationFile, ErrorsNameFileLineAndKey) {
        "t.yaml:9: aerodynamics.from_configuration: expected true or false"},
   };
   for (const auto& c : cases) {
-    std::string text = kFile;
-    const std::size_t at = text.find(c.from);
-    ASSERT_NE(at, std::string::npos) << c.from;
-    text.replace(at, c.from.size(), c.to);
     try {
-      ParseAircraft(text, "t.yaml");
+      ParseAircraft(testing::Replace(kFile, c.from, c.to), "t.yaml");
       ADD_FAILURE() << "accepted: " << c.expected;
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos)

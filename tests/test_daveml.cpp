@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <string>
 #include <vector>
 
@@ -207,12 +206,8 @@ TEST(Daveml, MutatedFileErrorsNameTheElementAndLine) {
        "m.dml:21: signalUnits: units 'rad' of signal 'x' differ from its variableDef's 'deg'"},
   };
   for (const Row& r : rows) {
-    std::string text = good;
-    const std::size_t at = text.find(r.from);
-    ASSERT_NE(at, std::string::npos) << r.from;
-    text.replace(at, std::strlen(r.from), r.to);
     try {
-      daveml::ParseModel(text, "m.dml");
+      daveml::ParseModel(testing::Replace(good, r.from, r.to), "m.dml");
       ADD_FAILURE() << r.to << " loaded";
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(r.message), std::string::npos) << e.what();

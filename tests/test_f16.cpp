@@ -37,7 +37,7 @@ TEST(F16, MassPropertiesComeFromTheInertiaModel) {
   EXPECT_NEAR(F16().inertia.Iyy, 55814.0 * slugft2, 1e-8);
   EXPECT_NEAR(F16().inertia.Izz, 63100.0 * slugft2, 1e-8);
   EXPECT_NEAR(F16().inertia.Ixz, 982.0 * slugft2, 1e-9);
-  EXPECT_NEAR(F16().aerodynamics->daveml->cg_wrt_mrc.x(), 1.132 * 0.3048, 1e-12);
+  EXPECT_NEAR(F16().aerodynamics->daveml->cg_from_mrc.x(), 1.132 * 0.3048, 1e-12);
 }
 
 // Every trim kind at the condition (3,052 m, 172.42 m/s): the solver's own residual
@@ -144,14 +144,8 @@ TEST(F16, JetJacobianMatchesCentralDifferences) {
   const Aircraft& ac = F16();
   Environment env;
   env.reference_altitude = 0.0;
-  StateVector<double> x = StateVector<double>::Zero();
-  const double V = 175.0, alpha = 7.3 * kDegToRad, beta = 2.1 * kDegToRad;
-  x[kU] = V * std::cos(alpha) * std::cos(beta);
-  x[kV] = V * std::sin(beta);
-  x[kW] = V * std::sin(alpha) * std::cos(beta);
-  x[kP] = 0.11, x[kQ] = 0.07, x[kR] = -0.05;
-  x[kPhi] = 0.2, x[kTheta] = 0.1;
-  x[kZ] = -3200.0;
+  const StateVector<double> x =
+      testing::JacobianCheckState(175.0, 7.3 * kDegToRad, 2.1 * kDegToRad, 3200.0);
   ControlVector<double> u;
   u << -3.7 * kDegToRad, 1.9 * kDegToRad, -2.3 * kDegToRad, 0.37;
   testing::ExpectJetJacobianMatchesCentralDifferences(ac, x, u, env);
@@ -162,22 +156,7 @@ LoadedAircraft ParseNextToData(const std::string& text) {
   return ParseAircraft(text, DataFile("bad-f16.yaml"));
 }
 
-std::string F16Text() {
-  std::string text;
-  const std::string path = DataFile("f16.yaml");
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) text.append(buffer, n);
-  std::fclose(f);
-  return text;
-}
-
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  if (at == std::string::npos) ADD_FAILURE() << "no '" << from << "' in data/f16.yaml";
-  return at == std::string::npos ? text : text.replace(at, from.size(), to);
-}
+using testing::Replace;
 
 int LineOf(const std::string& text, const std::string& what) {
   const std::size_t at = text.find(what);
@@ -202,7 +181,7 @@ struct BadReference {
 };
 
 TEST(F16, BadDavemlReferencesAreOneLineErrors) {
-  const std::string ok = F16Text();
+  const std::string ok = testing::ReadAll(DataFile("f16.yaml"));
   const std::string file = DataFile("bad-f16.yaml");
   const BadReference rows[] = {
       {"a referenced file missing", "daveml: F16_prop.dml", "daveml: F16_nosuch.dml", "F16_nosuch",

@@ -13,26 +13,28 @@ namespace flightsim::testing {
 namespace {
 
 TEST(FlagVocabulary, EveryRefusedFieldNamesItsFlag) {
-  const std::string file = " " + Data("b747-derivatives.yaml");
-  // Flag given, the flag the message starts with (Condition::density is --altitude's too).
+  const std::string file = " " + Data("b747-derivatives.yaml") + " ";
+  // Flags given to `modes` (to `linearize` for --axes: modes takes the model's own), the flag
+  // the message starts with (Condition::density is --altitude's too).
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"modes" + file + " --altitude 1000", "--altitude"},
-      {"modes" + file + " --mach 0.5", "--mach"},
-      {"modes" + file + " --speed 200", "--speed"},
-      {"modes" + file + " --eas 100", "--speed"},  // a true airspeed to the library
-      {"modes" + file + " --gamma 1", "--gamma"},
-      {"modes" + file + " --bank 10", "--bank"},
-      {"modes" + file + " --turn-rate 1", "--turn-rate"},
-      {"modes" + file + " --sideslip 1", "--sideslip"},
-      {"modes" + file + " --load-factor 2", "--load-factor"},
-      {"modes" + file + " --glide", "--glide"},
-      {"modes" + file + " --throttle 0.5", "--throttle"},
-      {"modes" + file + " --mass 1000", "--mass"},
-      {"modes" + file + " --cg 0.1", "--cg"},
-      {"modes" + file + " --cg 20%", "--cg"},
-      {"linearize" + file + " --axes body", "--axes body"},  // modes takes the model's own
+      {"--altitude 1000", "--altitude"},
+      {"--mach 0.5", "--mach"},
+      {"--speed 200", "--speed"},
+      {"--eas 100", "--speed"},  // a true airspeed to the library
+      {"--gamma 1", "--gamma"},
+      {"--bank 10", "--bank"},
+      {"--turn-rate 1", "--turn-rate"},
+      {"--sideslip 1", "--sideslip"},
+      {"--load-factor 2", "--load-factor"},
+      {"--glide", "--glide"},
+      {"--throttle 0.5", "--throttle"},
+      {"--mass 1000", "--mass"},
+      {"--cg 0.1", "--cg"},
+      {"--cg 20%", "--cg"},
+      {"--axes body", "--axes body"},
   };
-  for (const auto& [args, flag] : cases) {
+  for (const auto& [flags, flag] : cases) {
+    const std::string args = (flag == "--axes body" ? "linearize" : "modes") + file + flags;
     const CliResult r = RunCli(args);
     EXPECT_EQ(r.status, 1) << args;
     EXPECT_EQ(r.err.rfind("flightsim: " + flag + ": ", 0), 0u) << args << "\n" << r.err;

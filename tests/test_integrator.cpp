@@ -8,21 +8,12 @@
 
 #include "flightsim/errors.hpp"
 #include "flightsim/integrator.hpp"
+#include "linear_systems.hpp"
 
 namespace flightsim {
 namespace {
 
-// x' = A x with its exact Jacobian.
-struct LinearOde {
-  Eigen::MatrixXd A;
-  int Size() const { return static_cast<int>(A.rows()); }
-  void Rhs(double, const double* x, double* f) const {
-    Eigen::Map<Eigen::VectorXd>(f, Size()) = A * Eigen::Map<const Eigen::VectorXd>(x, Size());
-  }
-  void Jacobian(double, const double*, double* J) const {
-    Eigen::Map<Eigen::MatrixXd>(J, Size(), Size()) = A;
-  }
-};
+using testing::LinearOdeWithJacobian;
 
 // A lightly damped oscillator (a short-period-like pair) and a slow real root.
 Eigen::MatrixXd TestMatrix() {
@@ -34,7 +25,7 @@ Eigen::MatrixXd TestMatrix() {
 }
 
 TEST(Integrator, LinearSystemMatchesTheMatrixExponential) {
-  const LinearOde ode{TestMatrix()};
+  const LinearOdeWithJacobian ode{{TestMatrix()}};
   const Eigen::VectorXd x0 = Eigen::Vector3d(1.0, -0.5, 2.0);
   for (JacobianSource jac : {JacobianSource::kSystem, JacobianSource::kDifferenceQuotient}) {
     IntegratorOptions opt;
@@ -122,7 +113,8 @@ TEST(Integrator, CvodeFailureSaysWhenAndWhy) {
   IntegratorOptions opt;
   opt.max_steps_per_output = 2;  // far fewer than the ~100 steps of the first 0.1 s at rtol 1e-8
   try {
-    Integrate(LinearOde{TestMatrix()}, Eigen::Vector3d(1, 1, 1), {0.0, 1.0, 10.0, {}}, opt);
+    Integrate(LinearOdeWithJacobian{{TestMatrix()}}, Eigen::Vector3d(1, 1, 1), {0.0, 1.0, 10.0, {}},
+              opt);
     FAIL() << "expected NoSolutionError";
   } catch (const NoSolutionError& e) {
     const std::string what = e.what();
@@ -132,7 +124,7 @@ TEST(Integrator, CvodeFailureSaysWhenAndWhy) {
 }
 
 TEST(Integrator, RejectsBadSpansAndTolerances) {
-  const LinearOde ode{TestMatrix()};
+  const LinearOdeWithJacobian ode{{TestMatrix()}};
   const Eigen::VectorXd x0 = Eigen::Vector3d(1, 1, 1);
   IntegratorOptions bad;
   bad.rtol = 0.0;

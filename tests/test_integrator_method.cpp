@@ -14,23 +14,13 @@
 #include "flightsim/integrator.hpp"
 #include "flightsim/simulation.hpp"
 #include "flightsim/trim.hpp"
+#include "linear_systems.hpp"
 
 namespace flightsim::testing {
 namespace {
 
-// x' = A x; `jacobian` false leaves the method choice to the difference quotients of f.
-struct Linear {
-  Eigen::MatrixXd A;
-  int Size() const { return static_cast<int>(A.rows()); }
-  void Rhs(double, const double* x, double* f) const {
-    Eigen::Map<Eigen::VectorXd>(f, Size()) = A * Eigen::Map<const Eigen::VectorXd>(x, Size());
-  }
-};
-struct LinearWithJacobian : Linear {
-  void Jacobian(double, const double*, double* J) const {
-    Eigen::Map<Eigen::MatrixXd>(J, Size(), Size()) = A;
-  }
-};
+// x' = A x: LinearOde leaves the method choice to the difference quotients of f,
+// LinearOdeWithJacobian gives it the exact Jacobian (linear_systems.hpp).
 
 // A slow mode at -0.1 and a fast one at `fast`, coupled.
 Eigen::MatrixXd TwoRates(double fast) {
@@ -44,22 +34,23 @@ TEST(IntegratorMethod, AutoTakesAdamsForANonStiffSystemAndBdfForAStiffOne) {
   const IntegrationSpan span{0.0, 10.0, 10.0, {}};
   const Eigen::Vector2d x0(1.0, 1.0);
   // Ratio |-2| / max(0.1, 1 / 10 s) = 20: not stiff.
-  const IntegrationResult mild = Integrate(LinearWithJacobian{{TwoRates(-2.0)}}, x0, span);
+  const IntegrationResult mild = Integrate(LinearOdeWithJacobian{{TwoRates(-2.0)}}, x0, span);
   EXPECT_EQ(mild.stats.method, IntegrationMethod::kAdams);
   EXPECT_NEAR(mild.stats.stiffness_ratio, 20.0, 1e-9);  // exact eigenvalues of a triangular A
   // Ratio 1e4 / 0.1 = 1e5: stiff. The same from difference quotients (no Jacobian()), whose
   // relative error ~sqrt(eps) = 1.5e-8 moves the ratio by far less than 1 %.
-  const IntegrationResult stiff = Integrate(LinearWithJacobian{{TwoRates(-1e4)}}, x0, span);
+  const IntegrationResult stiff = Integrate(LinearOdeWithJacobian{{TwoRates(-1e4)}}, x0, span);
   EXPECT_EQ(stiff.stats.method, IntegrationMethod::kBdf);
   EXPECT_NEAR(stiff.stats.stiffness_ratio, 1e5, 1e-6 * 1e5);
-  const IntegrationResult quotients = Integrate(Linear{TwoRates(-1e4)}, x0, span);
+  const IntegrationResult quotients = Integrate(LinearOde{TwoRates(-1e4)}, x0, span);
   EXPECT_EQ(quotients.stats.method, IntegrationMethod::kBdf);
   EXPECT_NEAR(quotients.stats.stiffness_ratio, 1e5, 1e-2 * 1e5);
   // BDF on the stiff system takes 209 steps where Adams-Moulton, held to its low A-stable orders
   // or to h |lambda| inside its stability region, takes 560: more than twice.
   IntegratorOptions adams;
   adams.method = IntegrationMethod::kAdams;
-  const IntegrationResult forced = Integrate(LinearWithJacobian{{TwoRates(-1e4)}}, x0, span, adams);
+  const IntegrationResult forced =
+      Integrate(LinearOdeWithJacobian{{TwoRates(-1e4)}}, x0, span, adams);
   EXPECT_EQ(forced.stats.method, IntegrationMethod::kAdams);
   EXPECT_GT(forced.stats.steps, 2 * stiff.stats.steps);
   // Both methods answer to the tolerance: against the matrix exponential at t = 10 s, the global
@@ -73,8 +64,8 @@ TEST(IntegratorMethod, AutoTakesAdamsForANonStiffSystemAndBdfForAStiffOne) {
 TEST(IntegratorMethod, AnExplicitMethodIsTaken) {
   IntegratorOptions bdf;
   bdf.method = IntegrationMethod::kBdf;
-  const IntegrationResult r = Integrate(LinearWithJacobian{{TwoRates(-2.0)}}, Eigen::Vector2d(1, 1),
-                                        {0.0, 1.0, 10.0, {}}, bdf);
+  const IntegrationResult r = Integrate(LinearOdeWithJacobian{{TwoRates(-2.0)}},
+                                        Eigen::Vector2d(1, 1), {0.0, 1.0, 10.0, {}}, bdf);
   EXPECT_EQ(r.stats.method, IntegrationMethod::kBdf);
   EXPECT_EQ(r.stats.stiffness_ratio, 0.0);  // not computed
 }

@@ -17,11 +17,6 @@ namespace {
 
 using Complex = std::complex<double>;
 
-std::vector<Complex> Eig(const Eigen::MatrixXd& M) {
-  Eigen::EigenSolver<Eigen::MatrixXd> es(M, false);
-  return {es.eigenvalues().data(), es.eigenvalues().data() + es.eigenvalues().size()};
-}
-
 // Roots of a polynomial (highest power first) as the eigenvalues of its companion matrix.
 std::vector<Complex> Roots(std::vector<double> p) {
   while (!p.empty() && p.front() == 0.0) p.erase(p.begin());

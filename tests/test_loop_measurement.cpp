@@ -50,9 +50,7 @@ TEST(LoopMeasurement, ReferencePathIsTheHandDerivedOne) {
 // The loop from y is the same: equal poles, margins, G_yn and G_yg (exactly the same matrices,
 // so the comparisons are exact up to the order of the floating-point operations: 1e-12).
 TEST(LoopMeasurement, PolesNoiseAndGustPathsDoNotChange) {
-  LoopDesign d;
-  d.kp = -2.0, d.ki = -0.5, d.kd = -1.0;
-  d.actuator_lag = 0.1;
+  LoopDesign d = PitchAttitudeHold();
   const LoopPlant plant = LoopPlantOf(Etkin747Elevator(3));
   const LoopAnalysis on_e = AnalyzeLoop(plant, d);
   d.derivative_on = LoopAction::kMeasurement;

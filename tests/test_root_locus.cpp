@@ -17,11 +17,6 @@ namespace {
 
 using Complex = std::complex<double>;
 
-std::vector<Complex> Eig(const Eigen::MatrixXd& M) {
-  Eigen::EigenSolver<Eigen::MatrixXd> es(M, false);
-  return {es.eigenvalues().data(), es.eigenvalues().data() + es.eigenvalues().size()};
-}
-
 // The locus's poles at gain index i, as a set equal to `expected` within tol * max(1, |p|).
 void ExpectPolesAt(const RootLocus& locus, std::size_t i, std::vector<Complex> expected,
                    double tol) {
@@ -91,9 +86,7 @@ TEST(RootLocus, ThirdOrderLoopCrossesAtKSixAndOmegaRootTwo) {
 // crosses at the phase-crossover frequency. Tolerance 1e-6 relative: GM's crossover is refined
 // to 1e-10 in w and the locus's crossing to 1e-9 in k.
 TEST(RootLocus, CrossingGainIsTheGainMargin) {
-  LoopDesign d;
-  d.kp = -2.0, d.ki = -0.5, d.kd = -1.0;
-  d.actuator_lag = 0.1;
+  const LoopDesign d = PitchAttitudeHold();
   const LoopPlant plant = LoopPlantOf(Etkin747Elevator(3));
   const LoopAnalysis a = AnalyzeLoop(plant, d);
   ASSERT_TRUE(a.stable);

@@ -183,14 +183,7 @@ TEST(TablesAeroAxes, BodyAndStabilitySetsTrimAlike) {
 TEST(TablesAeroAxes, JetJacobianMatchesCentralDifferences) {
   const Aircraft& ac = NavionBody();
   Environment env;
-  StateVector<double> x = StateVector<double>::Zero();
-  const double V = 60.0, alpha = 0.0537, beta = 0.031;
-  x[kU] = V * std::cos(alpha) * std::cos(beta);
-  x[kV] = V * std::sin(beta);
-  x[kW] = V * std::sin(alpha) * std::cos(beta);
-  x[kP] = 0.11, x[kQ] = 0.07, x[kR] = -0.05;
-  x[kPhi] = 0.2, x[kTheta] = 0.1;
-  x[kZ] = -300.0;
+  const StateVector<double> x = testing::JacobianCheckState(60.0, 0.0537, 0.031, 300.0);
   ControlVector<double> u;
   u << -0.037, 0.019, -0.023, 0.6;
   testing::ExpectJetJacobianMatchesCentralDifferences(ac, x, u, env);

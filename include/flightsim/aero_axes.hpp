@@ -15,11 +15,11 @@ namespace flightsim {
 
 // The body-axis moment coefficients (Cl, Cm, Cn) the force coefficients add when the moments
 // move from the moment reference centre to the centre of mass: M_cg = M_mrc + r x F with
-// r = -cg_wrt_mrc (the MRC seen from the CG); Cl and Cn on the span, Cm on the chord.
+// r = -cg_from_mrc (the MRC seen from the CG); Cl and Cn on the span, Cm on the chord.
 template <typename T>
-std::array<T, 3> MomentTransferToCg(const Eigen::Vector3d& cg_wrt_mrc, const Geometry& geo,
+std::array<T, 3> MomentTransferToCg(const Eigen::Vector3d& cg_from_mrc, const Geometry& geo,
                                     const T& CX, const T& CY, const T& CZ) {
-  const Eigen::Vector3d r = -cg_wrt_mrc;
+  const Eigen::Vector3d r = -cg_from_mrc;
   return {(r.y() * CZ - r.z() * CY) / geo.b, (r.z() * CX - r.x() * CZ) / geo.c,
           (r.x() * CY - r.y() * CX) / geo.b};
 }

@@ -101,8 +101,10 @@ struct DavemlAerodynamics {
   enum Output { kCX, kCY, kCZ, kCl, kCm, kCn, kNumOutputs };
   BoundModel bound;
   std::array<OutputBinding, kNumOutputs> outputs;
-  Eigen::Vector3d cg_wrt_mrc = Eigen::Vector3d::Zero();  // body axes, m
-  std::string file;                                      // as the aircraft file names it
+  // The centre of mass from the moment reference centre, body axes, m (`mass_properties`'
+  // outputs cg_x, cg_y, cg_z; 0 without them).
+  Eigen::Vector3d cg_from_mrc = Eigen::Vector3d::Zero();
+  std::string file;  // as the aircraft file names it
 };
 
 // Propulsion from a DAVE-ML model: body-axis force and moment about the centre of mass.
@@ -131,7 +133,7 @@ AeroCoefficients<T> DavemlAeroCoefficients(const DavemlAerodynamics& a, const Ge
   using D = DavemlAerodynamics;
   const T CX = BoundOutput(w, a.outputs[D::kCX]), CY = BoundOutput(w, a.outputs[D::kCY]),
           CZ = BoundOutput(w, a.outputs[D::kCZ]);
-  const std::array<T, 3> dM = MomentTransferToCg(a.cg_wrt_mrc, geo, CX, CY, CZ);
+  const std::array<T, 3> dM = MomentTransferToCg(a.cg_from_mrc, geo, CX, CY, CZ);
   return StabilityFromBodyCoefficients(q[static_cast<int>(FlightQuantity::kAlpha)], CX, CY, CZ,
                                        BoundOutput(w, a.outputs[D::kCl]) + dM[0],
                                        BoundOutput(w, a.outputs[D::kCm]) + dM[1],

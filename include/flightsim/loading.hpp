@@ -18,10 +18,11 @@ namespace flightsim {
 // A loading: the mass and centre of mass an analysis is made at instead of the file's.
 struct Loading {
   std::optional<double> mass;  // kg; none: the file's
-  // The centre of mass aft of the reference point (the file's centre of mass, about which the
-  // file's moments are), along the body x axis: in m (cg), or as a fraction of the mean
-  // aerodynamic chord aft of its leading edge (cg_mac, from the file's configuration.h). At
-  // most one; none: at the reference point.
+  // The centre of mass aft of the reference point along the body x axis: in m (cg), or as a
+  // fraction of the mean aerodynamic chord aft of its leading edge (cg_mac, from the file's
+  // configuration.h). The reference point is the file's centre of mass: the point a build-up's
+  // or derivative set's moments are about, and the one at cg_from_mrc from a tables or DAVE-ML
+  // model's moment reference centre. At most one; none: at the reference point.
   std::optional<double> cg, cg_mac;
 };
 

@@ -48,7 +48,9 @@ struct TablesAerodynamics {
   std::array<int, kNumCoefficients> outputs{};
   std::array<int, kNumCoefficients> alphadot_outputs{};
   bool has_alphadot = false;
-  Eigen::Vector3d cg_wrt_mrc = Eigen::Vector3d::Zero();  // body axes, m
+  // The centre of mass from the moment reference centre, body axes, m (the file's
+  // `cg_from_mrc`).
+  Eigen::Vector3d cg_from_mrc = Eigen::Vector3d::Zero();
 };
 
 // The coefficients as the dynamics take them (aerodynamics.hpp), about the centre of mass.
@@ -82,7 +84,7 @@ AeroCoefficients<T> TablesAeroCoefficients(const TablesAerodynamics& t, const Ge
   }
   const T ca = cos(in.alpha), sa = sin(in.alpha);
   if (body) {
-    const std::array<T, 3> dM = MomentTransferToCg(t.cg_wrt_mrc, geo, k[0], k[1], k[2]);
+    const std::array<T, 3> dM = MomentTransferToCg(t.cg_from_mrc, geo, k[0], k[1], k[2]);
     AeroCoefficients<T> c = StabilityFromBodyCoefficients(in.alpha, k[0], k[1], k[2], k[3] + dM[0],
                                                           k[4] + dM[1], k[5] + dM[2]);
     c.CL_alphadot_hat = kadot[0] * sa - kadot[2] * ca;
@@ -95,7 +97,7 @@ AeroCoefficients<T> TablesAeroCoefficients(const TablesAerodynamics& t, const Ge
   c.CD = k[1];
   c.CY = k[2];
   const T CX = c.CL * sa - c.CD * ca, CZ = -c.CL * ca - c.CD * sa;
-  const std::array<T, 3> dM = MomentTransferToCg(t.cg_wrt_mrc, geo, CX, c.CY, CZ);
+  const std::array<T, 3> dM = MomentTransferToCg(t.cg_from_mrc, geo, CX, c.CY, CZ);
   c.Cl = k[3] + (dM[0] * ca + dM[2] * sa);
   c.Cm = k[4] + dM[1];
   c.Cn = k[5] + (-dM[0] * sa + dM[2] * ca);
