@@ -131,4 +131,14 @@ StepGrid StepGridFor(const std::vector<std::complex<double>>& poles) {
   return g;
 }
 
+StepGrid StepGridFor(const std::vector<std::complex<double>>& poles,
+                     std::optional<double> duration) {
+  StepGrid grid = StepGridFor(poles);
+  if (duration) {
+    grid.dt = std::min(grid.dt, *duration / 200.0);
+    grid.duration = *duration;
+  }
+  return grid;
+}
+
 }  // namespace flightsim

@@ -355,11 +355,7 @@ ClosedLoopStep ReferenceStep(const LoopAnalysis& a, double amplitude,
   if (!std::isfinite(amplitude))
     throw InputError("ReferenceStep(amplitude) must be finite, got " + FormatNumber(amplitude));
   const StateSpace g_yr = ClosedLoopBlock(a.closed_loop, kReferenceInput);
-  StepGrid grid = StepGridFor(a.closed_loop_poles);
-  if (duration) {
-    grid.dt = std::min(grid.dt, *duration / 200.0);
-    grid.duration = *duration;
-  }
+  const StepGrid grid = StepGridFor(a.closed_loop_poles, duration);
   ClosedLoopStep step;
   step.response = StepResponse(g_yr, grid.duration, grid.dt);
   for (double& y : step.response.y) y *= amplitude;

@@ -1,6 +1,5 @@
 // The regulator's view of a loop (loop.hpp): the response to a disturbance step with no
 // reference, and its figures (peak, recovery into 5 % of the peak, residual).
-#include <algorithm>
 #include <cmath>
 
 #include "flightsim/errors.hpp"
@@ -15,11 +14,7 @@ DisturbanceResponse StepOf(const StateSpace& block, const std::vector<std::compl
   if (!std::isfinite(amplitude) || amplitude == 0.0)
     throw InputError("DisturbanceStep(amplitude): must be a nonzero finite number, got " +
                      FormatNumber(amplitude));
-  StepGrid grid = StepGridFor(poles);
-  if (duration) {
-    grid.dt = std::min(grid.dt, *duration / 200.0);
-    grid.duration = *duration;
-  }
+  const StepGrid grid = StepGridFor(poles, duration);
   DisturbanceResponse out;
   out.response = StepResponse(block, grid.duration, grid.dt);
   for (double& y : out.response.y) y *= amplitude;

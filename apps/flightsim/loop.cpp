@@ -133,25 +133,29 @@ struct Regulator {
   std::optional<DisturbanceResponse> open;  // the plant alone (gust, input)
 };
 
+// The --disturbance step: its loop input, its unit as given and its size in SI.
+struct DisturbanceStepSize {
+  LoopInput input = kGustInput;
+  std::string unit;
+  double si = 0;
+};
+DisturbanceStepSize DisturbanceOf(const Options& o, const Unit& unit) {
+  const double a = o.disturbance_amplitude;
+  if (o.disturbance == "gust") return {kGustInput, "m/s", a};
+  if (o.disturbance == "noise") return {kNoiseInput, unit.name, a / unit.scale};
+  const bool throttle = o.input == "throttle";
+  return {kInputDisturbance, throttle ? "(0..1)" : "deg", throttle ? a : a * kDegToRad};
+}
+
 Regulator MakeRegulator(const Options& o, const LoopAnalysis& a, const LoopPlant& plant,
                         const Unit& unit) {
   Regulator g;
   g.kind = o.disturbance;
   g.amplitude = o.disturbance_amplitude;
-  double si = g.amplitude;
-  if (g.kind == "gust") {
-    g.input = kGustInput;
-    g.unit = "m/s";
-  } else if (g.kind == "noise") {
-    g.input = kNoiseInput;
-    g.unit = unit.name;
-    si = g.amplitude / unit.scale;
-  } else {
-    g.input = kInputDisturbance;
-    const bool throttle = o.input == "throttle";
-    g.unit = throttle ? "(0..1)" : "deg";
-    si = throttle ? g.amplitude : g.amplitude * kDegToRad;
-  }
+  const DisturbanceStepSize size = DisturbanceOf(o, unit);
+  g.input = size.input;
+  g.unit = size.unit;
+  const double si = size.si;
   if (g.kind == "gust" && plant.gust_B.isZero() && plant.gust_D == 0.0)
     throw InputError("--disturbance gust: the plant " + plant.block.output + " -> " + o.input +
                      " has no " + (plant.gust.empty() ? "gust" : plant.gust) +
@@ -398,13 +402,34 @@ void WriteTable(const Options& o, const Case& c, const LoopAnalysis& a, const Lo
   std::cout << s;
 }
 
+// What the nonlinear run's --disturbance is, as the table names it ("gust w_g", ...).
+std::string DisturbanceName(const Options& o) {
+  if (o.disturbance == "gust")
+    return o.input == "aileron" || o.input == "rudder" ? "gust v_g" : "gust w_g";
+  return o.disturbance == "noise" ? "sensor bias" : o.input;
+}
+
 void RunNonlinear(const Options& o, const Case& c, const TrimResult& trim, const Measure& measure,
-                  const Unit& unit) {
+                  const std::string& signal, const Unit& unit) {
   SimulationOptions sim;
   sim.duration = o.duration;
   sim.rate = o.rate;
-  const ClosedLoopRun run = SimulateClosedLoop(c.aircraft, trim, o.input, measure, o.design,
-                                               o.reference / unit.scale, sim);
+  ClosedLoopInputs inputs;
+  inputs.sensor_x = o.sensor_x.value_or(0);
+  std::optional<DisturbanceStepSize> disturbance;
+  if (o.disturbance.empty()) {
+    inputs.reference = o.reference / unit.scale;
+  } else {
+    disturbance = DisturbanceOf(o, unit);
+    double& step = disturbance->input == kGustInput    ? inputs.gust
+                   : disturbance->input == kNoiseInput ? inputs.noise
+                                                       : inputs.input_disturbance;
+    step = disturbance->si;
+  }
+  const ClosedLoopRun run =
+      SimulateClosedLoop(c.aircraft, trim, o.input, measure, o.design, inputs, sim);
+  const std::optional<RegulatorFigures> figures =
+      disturbance ? NonlinearRegulatorFigures(run) : std::nullopt;
   std::vector<double> saturated;
   for (bool b : run.saturated) saturated.push_back(b ? 1.0 : 0.0);
   if (!o.csv.empty())
@@ -445,7 +470,7 @@ void RunNonlinear(const Options& o, const Case& c, const TrimResult& trim, const
   if (o.common.json) {
     JsonWriter json;
     json.BeginObject().Field("input", o.input).Field("model", "nonlinear");
-    json.Field("duration", run.simulation.t_end).Field("reference", o.reference / unit.scale);
+    json.Field("duration", run.simulation.t_end).Field("reference", inputs.reference);
     json.Field("final_measured", run.measured[last]);
     double peak = 0;
     for (double v : run.measured) peak = std::abs(v) > std::abs(peak) ? v : peak;
@@ -453,16 +478,31 @@ void RunNonlinear(const Options& o, const Case& c, const TrimResult& trim, const
     std::size_t n_sat = 0;
     for (bool b : run.saturated) n_sat += b;
     json.Field("saturated_samples", static_cast<double>(n_sat));
-    json.Field("completed", !run.simulation.stop_reason).EndObject();
+    json.Field("completed", !run.simulation.stop_reason);
+    if (disturbance) {
+      json.Key("disturbance").BeginObject().Field("kind", o.disturbance);
+      json.Field("amplitude", o.disturbance_amplitude).Field("unit", disturbance->unit);
+      RegulatorJson(json, figures);
+      json.EndObject();
+    }
+    json.EndObject();
     std::cout << json.str() << "\n";
   } else if (o.csv != "-" && o.plot != "-") {
     std::size_t n_sat = 0;
     for (bool b : run.saturated) n_sat += b;
-    std::cout << fmt::format(
-        "nonlinear  closed loop {:g} s from trim, reference {:g} {}: final y {:.4f} {}, "
-        "{} of {} samples at a control limit\n",
-        run.simulation.t_end, o.reference, unit.name, run.measured[last] * unit.scale, unit.name,
-        n_sat, t.size());
+    if (disturbance)
+      std::cout << fmt::format(
+          "nonlinear  closed loop {:g} s from trim, {} {:g} {} step, no reference: {}, {} of {} "
+          "samples at a control limit\n",
+          run.simulation.t_end, DisturbanceName(o), o.disturbance_amplitude, disturbance->unit,
+          figures ? RegulatorText(*figures, signal, unit) : std::string("no response"), n_sat,
+          t.size());
+    else
+      std::cout << fmt::format(
+          "nonlinear  closed loop {:g} s from trim, reference {:g} {}: final y {:.4f} {}, "
+          "{} of {} samples at a control limit\n",
+          run.simulation.t_end, o.reference, unit.name, run.measured[last] * unit.scale, unit.name,
+          n_sat, t.size());
   }
   if (run.simulation.stop_reason)
     throw NoSolutionError(
@@ -569,7 +609,6 @@ void AddLoopCommand(CLI::App& app) {
   auto* nonlinear = cmd->add_flag(
       "--nonlinear", o->nonlinear,
       "Simulate the nonlinear closed loop from trim (CVODE, control limits, anti-windup)");
-  nonlinear->excludes(disturbance);
   locus->excludes(nonlinear)->excludes(disturbance)->excludes(reference);
   cmd->add_option("--duration", o->duration, "Nonlinear run, s (default 30)");
   cmd->add_option("--rate", o->rate, "Nonlinear output samples per second, Hz (default 20)");
@@ -596,10 +635,6 @@ void AddLoopCommand(CLI::App& app) {
     if (o->sensor_x && std::none_of(measure.begin(), measure.end(),
                                     [](const auto& m) { return m.first == "nz_sensor"; }))
       throw InputError("--sensor-x: places the nz_sensor output; measure nz_sensor");
-    if (o->nonlinear && output_signals)
-      throw InputError(
-          "--nonlinear: the nonlinear closed loop measures states, alpha, V and beta only; "
-          "nz, nz_sensor, altitude, gamma and ay close the linear loop (drop --nonlinear)");
     const LoopPlant plant =
         output_signals
             ? LoopPlantOf(OutputSignalBlockAt(c, op, o->input, measure, o->sensor_x.value_or(0)))
@@ -611,7 +646,7 @@ void AddLoopCommand(CLI::App& app) {
     }
     if (o->nonlinear) {
       MakeCompensator(o->design);  // bad design flags fail before the run
-      RunNonlinear(*o, c, *op.trim, measure, unit);
+      RunNonlinear(*o, c, *op.trim, measure, plant.block.output, unit);
       return;
     }
     const LoopAnalysis a = AnalyzeLoop(plant, o->design);

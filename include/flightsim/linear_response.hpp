@@ -60,4 +60,9 @@ struct StepGrid {
 };
 StepGrid StepGridFor(const std::vector<std::complex<double>>& poles);
 
+// The same grid over a given window: `duration` when given (its step at most 1/200 of it),
+// else StepGridFor(poles).
+StepGrid StepGridFor(const std::vector<std::complex<double>>& poles,
+                     std::optional<double> duration);
+
 }  // namespace flightsim
