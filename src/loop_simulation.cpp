@@ -1,5 +1,5 @@
 // The nonlinear SISO closed loop: the loop's compensator as the controller of the closed-loop
-// core (closed_loop_core.hpp), and the signals it measures.
+// core (loop_simulation_core.hpp), and the signals it measures.
 #include "flightsim/loop_simulation.hpp"
 
 #include <algorithm>
@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "closed_loop_core.hpp"
+#include "loop_simulation_core.hpp"
 #include "flightsim/dynamics.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/inputs.hpp"

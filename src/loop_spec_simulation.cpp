@@ -1,8 +1,8 @@
 // The nonlinear closed loop of a loop spec: its two controller stages (the feedback lags, then
-// the PID elements) as the controller of the closed-loop core (closed_loop_core.hpp).
+// the PID elements) as the controller of the closed-loop core (loop_simulation_core.hpp).
 #include <cmath>
 
-#include "closed_loop_core.hpp"
+#include "loop_simulation_core.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/inputs.hpp"
 #include "flightsim/loop_simulation.hpp"

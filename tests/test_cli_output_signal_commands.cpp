@@ -35,7 +35,7 @@ TEST(CliOutputSignalCommands, LoopClosesOnABlendOfNzAndPitchRate) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("1*nz+0.5*q"), std::string::npos) << r.out;
   ExpectCliError("loop" + kNavion + " --input elevator --output nz --pid -0.05,0,0 --nonlinear", 1,
-                 "--nonlinear: the nonlinear closed loop measures states, alpha, V and beta");
+                 "--actuator-lag: the nonlinear loop on nz (which reads the deflection");
 }
 
 TEST(CliOutputSignalCommands, ErrorsNameTheFlag) {

@@ -1,6 +1,6 @@
 // The nonlinear closed loop as one ODE for the CVODE integrator: aircraft states, then the
 // controller's, with the control limits, the integrals' anti-windup and the actuator lags.
-#include "closed_loop_core.hpp"
+#include "loop_simulation_core.hpp"
 
 #include <algorithm>
 #include <array>
