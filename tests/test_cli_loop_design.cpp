@@ -52,8 +52,8 @@ TEST(CliLoopDesign, BadOptionsAreOneLineAndExitOne) {
        {kPitch + " --locus 5:1", kPitch + " --locus 0:1:1", kPitch + " --locus 0:x",
         kPitch + " --locus 0:10:2.5", kPitch + " --locus 0:10 --nonlinear",
         kPitch + " --locus 0:10 --csv x.csv", kPitch + " --disturbance wind",
-        kPitch + " --disturbance gust --reference 2",
-        kPitch + " --disturbance-amplitude 2", kPitch + " --derivative-on reference",
+        kPitch + " --disturbance gust --reference 2", kPitch + " --disturbance-amplitude 2",
+        kPitch + " --derivative-on reference",
         std::string(" --input elevator --output theta --pid -2,0,0 --proportional-on "
                     "measurement")}) {
     const CliResult r = RunCli("loop " + Data("b747-cruise.yaml") + args);
