@@ -1,5 +1,6 @@
 // Speed of the nonlinear simulation: 600 s of the 747 after a 1 deg elevator step at
-// rtol 1e-8 (exact Jet Jacobian and CVODE's difference quotients), the same run through the
+// rtol 1e-8 (Newton with the exact Jet Jacobian and with CVODE's difference quotients; the
+// fixed point; BDF; with the extremes from the dense output), the same run through the
 // linearized model (--linear), and the whole `flightsim step --csv` process.
 #include <benchmark/benchmark.h>
 
@@ -15,7 +16,9 @@
 namespace {
 
 void SimulateStep(benchmark::State& state, flightsim::JacobianSource jacobian,
-                  flightsim::IntegrationMethod method = flightsim::IntegrationMethod::kAuto) {
+                  flightsim::IntegrationMethod method = flightsim::IntegrationMethod::kAuto,
+                  flightsim::NonlinearSolver nonlinear = flightsim::NonlinearSolver::kAuto,
+                  bool extremes = false) {
   const flightsim::Aircraft ac =
       flightsim::LoadAircraft(std::string(FLIGHTSIM_DATA_DIR) + "/b747-cruise.yaml").aircraft;
   const flightsim::TrimResult trim = flightsim::Trim(ac, {});
@@ -26,6 +29,8 @@ void SimulateStep(benchmark::State& state, flightsim::JacobianSource jacobian,
   opt.integrator.rtol = 1e-8;
   opt.integrator.jacobian = jacobian;
   opt.integrator.method = method;
+  opt.integrator.nonlinear_solver = nonlinear;
+  opt.extremes = extremes;
   flightsim::IntegratorStats stats;
   for (auto _ : state) {
     const flightsim::SimulationResult r = flightsim::SimulateNonlinear(ac, trim, step, opt);
@@ -37,6 +42,7 @@ void SimulateStep(benchmark::State& state, flightsim::JacobianSource jacobian,
   state.counters["rhs_jac"] = static_cast<double>(stats.rhs_evaluations_jacobian);
   state.counters["jac"] = static_cast<double>(stats.jacobian_evaluations);
   state.counters["err_fails"] = static_cast<double>(stats.error_test_failures);
+  state.counters["nl_iters"] = static_cast<double>(stats.nonlinear_iterations);
 }
 
 void BM_Simulate747Step600s(benchmark::State& state) {
@@ -49,6 +55,21 @@ void BM_Simulate747Step600sBdf(benchmark::State& state) {
   SimulateStep(state, flightsim::JacobianSource::kSystem, flightsim::IntegrationMethod::kBdf);
 }
 BENCHMARK(BM_Simulate747Step600sBdf)->Unit(benchmark::kMillisecond);
+
+// Adams-Moulton with the fixed-point iteration instead of Newton's (NonlinearSolver: slower).
+void BM_Simulate747Step600sFixedPoint(benchmark::State& state) {
+  SimulateStep(state, flightsim::JacobianSource::kSystem, flightsim::IntegrationMethod::kAuto,
+               flightsim::NonlinearSolver::kFixedPoint);
+}
+BENCHMARK(BM_Simulate747Step600sFixedPoint)->Unit(benchmark::kMillisecond);
+
+// The default run with SimulationOptions::extremes: what finding the extremes from the dense
+// output costs.
+void BM_Simulate747Step600sExtremes(benchmark::State& state) {
+  SimulateStep(state, flightsim::JacobianSource::kSystem, flightsim::IntegrationMethod::kAuto,
+               flightsim::NonlinearSolver::kAuto, true);
+}
+BENCHMARK(BM_Simulate747Step600sExtremes)->Unit(benchmark::kMillisecond);
 
 void BM_Simulate747Step600sDifferenceQuotient(benchmark::State& state) {
   SimulateStep(state, flightsim::JacobianSource::kDifferenceQuotient);

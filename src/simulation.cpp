@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "flightsim/derivatives.hpp"
@@ -132,9 +133,17 @@ SimulationResult Run(const Ode& ode, const TrimResult& trim, const InputHistory&
                      const SimulationOptions& options) {
   const Environment& env = trim.environment;
   IntegrationSpan span{0.0, options.duration, options.rate, inputs.Breakpoints()};
-  IntegrationResult run = Integrate(ode, Eigen::VectorXd(trim.x), span, options.integrator);
+  std::optional<ExtremesTracker> tracker;
+  StepHook on_step;
+  if (options.extremes) {
+    tracker = ResponseExtremesTracker(env.reference_altitude);
+    on_step = [&tracker](const StepInterpolant& step) { tracker->Observe(step); };
+  }
+  IntegrationResult run =
+      Integrate(ode, Eigen::VectorXd(trim.x), span, options.integrator, on_step);
 
   SimulationResult result;
+  if (tracker) result.extremes = tracker->extremes();
   result.reference_altitude = env.reference_altitude;
   result.stats = run.stats;
   result.t_end = run.t_end;
@@ -147,6 +156,7 @@ SimulationResult Run(const Ode& ode, const TrimResult& trim, const InputHistory&
     if (!why || (result.stop_reason && k + 1 == tr.t.size())) continue;
     result.stop_reason = *why;
     result.t_end = tr.t[k];
+    result.extremes.clear();
     tr.t.resize(k + 1);
     tr.x.resize((k + 1) * tr.size);
     break;

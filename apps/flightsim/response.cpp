@@ -105,10 +105,13 @@ std::vector<int> ShownSignals() {
 
 std::string StatsText(const IntegratorStats& s, const ResponseOptions& o, const char* run = "") {
   return fmt::format(
-      "integration  {}CVODE {} (Newton, dense, exact Jacobian), rtol {:g}, atol {:g}: {} steps, "
+      "integration  {}CVODE {} ({}), rtol {:g}, atol {:g}: {} steps, "
       "{} RHS evaluations, {} Jacobian evaluations, {} error-test failures, {} restarts\n",
-      run, s.method == IntegrationMethod::kAdams ? "Adams-Moulton" : "BDF", o.rtol, o.atol, s.steps,
-      s.rhs_evaluations, s.jacobian_evaluations, s.error_test_failures, s.restarts);
+      run, s.method == IntegrationMethod::kAdams ? "Adams-Moulton" : "BDF",
+      s.nonlinear_solver == NonlinearSolver::kFixedPoint ? "fixed-point iteration"
+                                                         : "Newton, dense, exact Jacobian",
+      o.rtol, o.atol, s.steps, s.rhs_evaluations, s.jacobian_evaluations, s.error_test_failures,
+      s.restarts);
 }
 
 std::string StatsText(const Runs& runs, const ResponseOptions& o) {
@@ -219,6 +222,20 @@ std::string SamplingText(const SampleRate& s) {
                                     : "");
 }
 
+// A signal's min and max with their times: from CVODE's dense output (SimulationResult::
+// extremes, for the states, V, alpha, beta, altitude) when the run has them, else over the
+// sampled rows.
+SignalExtremes ExtremesOf(const SimulationResult& r, int signal) {
+  if (signal < kNumExtremeSignals && !r.extremes.empty()) return r.extremes[signal];
+  SignalExtremes e;
+  for (std::size_t k = 0; k < r.trajectory.t.size(); ++k) {
+    const double v = ResponseSignalsAt(r, k)[signal], t = r.trajectory.t[k];
+    if (k == 0 || v < e.min) e.min = v, e.t_min = t;
+    if (k == 0 || v > e.max) e.max = v, e.t_max = t;
+  }
+  return e;
+}
+
 std::string Summary(const Case& c, const TrimResult& trim, const ResponseInput& input,
                     const Runs& runs, const ResponseOptions& o, double rate,
                     const std::optional<SampleRate>& sampling) {
@@ -243,21 +260,34 @@ std::string Summary(const Case& c, const TrimResult& trim, const ResponseInput& 
       "altitude {:.2f} m{}\n",
       r.trajectory.t[last], fin[kResponseAirspeed], fin[kResponseAlpha] / kDegToRad,
       fin[kTheta] / kDegToRad, fin[kResponseAltitude], runs.Both() ? " (nonlinear)" : "");
-  s += fmt::format("  {:<10} {:>14} {:>14} {:>14}\n", "", "min", "max", "final");
+  s += fmt::format("  {:<10} {:>14} {:>9} {:>14} {:>9} {:>14}\n", "", "min", "at t (s)", "max",
+                   "at t (s)", "final");
   for (int i : ShownSignals()) {
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (std::size_t k = 0; k <= last; ++k) {
-      const double v = ResponseSignalsAt(r, k)[i];
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
+    const SignalExtremes e = ExtremesOf(r, i);
     const Display d = DisplayOf(i);
     auto show = [](double v) { return std::abs(v) < 5e-10 ? 0.0 : v; };
-    s += fmt::format("  {:<10} {:14.6g} {:14.6g} {:14.6g}  {}\n", kResponseSignalNames[i],
-                     show(lo * d.scale), show(hi * d.scale), show(fin[i] * d.scale), d.unit);
+    // A signal that did not move (rounding only) has no time of its extremes.
+    const bool still = std::abs((e.max - e.min) * d.scale) < 5e-10;
+    auto at = [still](double t) { return still ? std::string("-") : fmt::format("{:.3f}", t); };
+    s += fmt::format("  {:<10} {:14.6g} {:>9} {:14.6g} {:>9} {:14.6g}  {}\n",
+                     kResponseSignalNames[i], show(e.min * d.scale), at(e.t_min),
+                     show(e.max * d.scale), at(e.t_max), show(fin[i] * d.scale), d.unit);
   }
   if (runs.Both()) s += DifferencesText(runs);
   return s + StatsText(runs, o);
+}
+
+// "extremes": {"x": {"min", "t_min", "max", "t_max"}, ...} of the states, V, alpha, beta and
+// altitude from CVODE's dense output (SI, rad); nothing when the run has none.
+void WriteExtremesJson(JsonWriter& json, const SimulationResult& r) {
+  if (r.extremes.empty()) return;
+  json.Key("extremes").BeginObject();
+  for (int i = 0; i < kNumExtremeSignals; ++i) {
+    const SignalExtremes& e = r.extremes[i];
+    json.Key(kResponseSignalNames[i]).BeginObject().Field("min", e.min).Field("t_min", e.t_min);
+    json.Field("max", e.max).Field("t_max", e.t_max).EndObject();
+  }
+  json.EndObject();
 }
 
 void WriteFinalJson(JsonWriter& json, const SimulationResult& r, std::size_t last) {
@@ -296,6 +326,7 @@ std::string Json(const Case& c, const TrimResult& trim, const ResponseInput& inp
     WriteFinalJson(json, *runs.linear, last);
     json.Key("stats");
     WriteStatsJson(json, runs.linear->stats);
+    WriteExtremesJson(json, *runs.linear);
     json.EndObject().Key("differences").BeginObject();
     for (const Difference& d : Differences(runs)) {
       json.Key(kResponseSignalNames[d.signal])
@@ -306,6 +337,7 @@ std::string Json(const Case& c, const TrimResult& trim, const ResponseInput& inp
     }
     json.EndObject();
   }
+  WriteExtremesJson(json, r);
   json.EndObject();
   return json.str() + "\n";
 }
@@ -532,6 +564,8 @@ void RunResponse(const ResponseOptions& o, const ResponseInput& input, double de
   request.options.rate = o.rate ? *o.rate : sampling->rate;
   request.options.integrator.rtol = o.rtol;
   request.options.integrator.atol = o.atol;
+  // The summary and the JSON report the extremes from the dense output.
+  request.options.extremes = o.common.json || (o.csv.empty() && !plot_stdout);
   request.nonlinear = !o.linear;
   request.linear = o.linear || o.compare;
   ResponseRuns simulated = SimulateResponse(c.aircraft, op, request);

@@ -24,6 +24,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -67,6 +68,17 @@ enum class IntegrationMethod {
 // system (tests/test_integrator_method.cpp), is past 1000.
 inline constexpr double kStiffnessRatio = 1e3;
 
+// How CVODE solves each step's implicit corrector equation. kAuto is Newton for both methods:
+// the fixed point, tried for Adams-Moulton on the 600 s 747 elevator step, converges only for
+// steps with h |lambda| < 1 and so doubles the steps (1556 against 735, 2862 RHS against 918)
+// and is slower (3.7 against 3.2 ms CPU, bench_sim, same window).
+enum class NonlinearSolver {
+  kAuto,        // Newton
+  kNewton,      // Newton's iteration with the Jacobian (JacobianSource) and a dense LU
+  kFixedPoint,  // functional iteration: no Jacobian, no linear solves; its convergence, not the
+                // error control, then bounds the step (h |lambda| < 1)
+};
+
 struct IntegratorOptions {
   double rtol = 1e-8;  // relative tolerance, [kMinRelativeTolerance, kMaxRelativeTolerance]
   double atol =
@@ -74,6 +86,7 @@ struct IntegratorOptions {
   long max_steps_per_output = 100000;  // CVODE's mxstep, per output interval
   JacobianSource jacobian = JacobianSource::kSystem;
   IntegrationMethod method = IntegrationMethod::kAuto;
+  NonlinearSolver nonlinear_solver = NonlinearSolver::kAuto;
 };
 
 // Where and how densely to integrate. The output grid is t0 + k / rate, k = 0, 1, ..., up to
@@ -98,8 +111,9 @@ struct IntegratorStats {
   long nonlinear_iterations = 0;
   long nonlinear_convergence_failures = 0;
   long event_evaluations = 0;
-  int restarts = 0;                                    // at breakpoints
-  IntegrationMethod method = IntegrationMethod::kBdf;  // the one used (never kAuto)
+  int restarts = 0;                                             // at breakpoints
+  IntegrationMethod method = IntegrationMethod::kBdf;           // the one used (never kAuto)
+  NonlinearSolver nonlinear_solver = NonlinearSolver::kNewton;  // the one used (never kAuto)
   double stiffness_ratio = 0;  // of the Jacobian at the start, when kAuto computed it
   int last_order = 0;
   double last_step = 0;  // s
@@ -122,6 +136,30 @@ struct IntegrationResult {
   double t_end = 0;     // t_final, or the time of that event (an extra, off-grid sample)
 };
 
+// One internal step of CVODE, from t_start to t_end, and its interpolating polynomial (CVODE's
+// dense output: CVodeGetDky), valid inside the step. Handed to a StepHook after every step.
+class StepInterpolant {
+ public:
+  StepInterpolant(void* cvode_memory, void* scratch, int size, double t_start, double t_end)
+      : mem_(cvode_memory), scratch_(scratch), size_(size), t_start_(t_start), t_end_(t_end) {}
+  double t_start() const { return t_start_; }
+  double t_end() const { return t_end_; }
+  int size() const { return size_; }
+  // The k-th time derivative of the interpolated state at t in [t_start, t_end], k = 0 (the
+  // state) or 1, into out[0], ..., out[size - 1]. Throws NoSolutionError when CVODE refuses.
+  void Evaluate(double t, int k, double* out) const;
+
+ private:
+  void* mem_;      // CVODE's memory
+  void* scratch_;  // an N_Vector of the state's size
+  int size_;
+  double t_start_, t_end_;
+};
+
+// Called after each internal step when given (Integrate's on_step; empty: nothing per step).
+// After a stop at an event the last step ends at the event's time.
+using StepHook = std::function<void(const StepInterpolant&)>;
+
 namespace detail {
 
 // The type-erased system the CVODE glue sees.
@@ -135,7 +173,8 @@ struct OdeCallbacks {
 };
 
 IntegrationResult IntegrateErased(const OdeCallbacks& system, const double* x0,
-                                  const IntegrationSpan& span, const IntegratorOptions& options);
+                                  const IntegrationSpan& span, const IntegratorOptions& options,
+                                  const StepHook& on_step);
 
 template <typename S, typename = void>
 struct HasJacobian : std::false_type {};
@@ -156,9 +195,11 @@ struct HasEvents<S, std::void_t<decltype(std::declval<const S&>().NumEvents())>>
 // Integrates `system` from x0 over `span`. Throws InputError for a bad span or tolerance (the
 // message names the IntegrationSpan or IntegratorOptions field) and
 // NoSolutionError when CVODE fails ("integration failed at t = ... s: <CVODE's reason>").
+// `on_step`, when not empty, sees every internal step with its interpolant (StepHook).
 template <typename System>
 IntegrationResult Integrate(const System& system, const Eigen::VectorXd& x0,
-                            const IntegrationSpan& span, const IntegratorOptions& options = {}) {
+                            const IntegrationSpan& span, const IntegratorOptions& options = {},
+                            const StepHook& on_step = {}) {
   detail::OdeCallbacks cb;
   cb.size = system.Size();
   if (x0.size() != cb.size) throw InputError("Integrate: the initial state has the wrong size");
@@ -177,7 +218,7 @@ IntegrationResult Integrate(const System& system, const Eigen::VectorXd& x0,
       static_cast<const System*>(s)->Events(t, x, g);
     };
   }
-  return detail::IntegrateErased(cb, x0.data(), span, options);
+  return detail::IntegrateErased(cb, x0.data(), span, options, on_step);
 }
 
 }  // namespace flightsim

@@ -10,6 +10,7 @@
 #include "flightsim/inputs.hpp"
 #include "flightsim/integrator.hpp"
 #include "flightsim/linear_model.hpp"
+#include "flightsim/response_extremes.hpp"
 #include "flightsim/trim.hpp"
 #include "flightsim/types.hpp"
 
@@ -19,6 +20,8 @@ struct SimulationOptions {
   double duration = 60;  // s
   double rate = 10;      // output samples per second, Hz
   IntegratorOptions integrator;
+  // Find SimulationResult::extremes from CVODE's dense output (off: the run pays nothing).
+  bool extremes = false;
 };
 
 struct SimulationResult {
@@ -30,6 +33,12 @@ struct SimulationResult {
   std::optional<std::string> stop_reason;
   double t_end = 0;               // s
   double reference_altitude = 0;  // m: altitude = reference_altitude - z
+  // With SimulationOptions::extremes: the min and max with their times of the 12 states, V,
+  // alpha, beta and altitude (kNumExtremeSignals, in that order) over [0, t_end], found between
+  // CVODE's steps (response_extremes.hpp). Empty when not asked for, and when the run was cut
+  // at a sample that left the model's validity without CVODE's root finding seeing it (the
+  // steps then went past t_end).
+  std::vector<SignalExtremes> extremes;
 };
 
 // The nonlinear aircraft x' = f(x, trim.u + du(t)) with the history's wind, from trim.x.
