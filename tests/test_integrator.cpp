@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "falling_ode.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/integrator.hpp"
 
@@ -82,16 +83,9 @@ TEST(Integrator, BreakpointsRestartAtDiscontinuities) {
   EXPECT_EQ(r.stats.restarts, 1);
 }
 
-// Free fall x'' = -g from height 100 m; the event "height <= 0" stops the run at sqrt(2h/g).
-struct Falling {
-  int Size() const { return 2; }
-  void Rhs(double, const double* x, double* f) const {
-    f[0] = x[1];
-    f[1] = -9.80665;
-  }
-  int NumEvents() const { return 1; }
-  void Events(double, const double* x, double* g) const { g[0] = x[0]; }
-};
+// Free fall from height 100 m (falling_ode.hpp); the event "height <= 0" stops the run at
+// sqrt(2h/g).
+using testing::Falling;
 
 TEST(Integrator, EventStopsTheRunAtTheRoot) {
   const IntegrationResult r =

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "falling_ode.hpp"
 #include "fixtures.hpp"
 #include "flightsim/aircraft_file.hpp"
 #include "flightsim/inputs.hpp"
@@ -61,17 +62,7 @@ TEST(ResponseExtremes, SecondOrderPeakAtItsClosedFormTime) {
   EXPECT_GT(std::abs(r.trajectory.t[k_max] - t_peak), 0.1);
 }
 
-// The hook sees every step once, end to end from t0 to the event's time.
-struct Falling {
-  int Size() const { return 2; }
-  void Rhs(double, const double* x, double* f) const {
-    f[0] = x[1];
-    f[1] = -9.80665;
-  }
-  int NumEvents() const { return 1; }
-  void Events(double, const double* x, double* g) const { g[0] = x[0]; }
-};
-
+// The hook sees every step once, end to end from t0 to the event's time (falling_ode.hpp).
 TEST(ResponseExtremes, TheStepHookSeesEveryStepEndToEnd) {
   std::vector<double> starts, ends;
   const IntegrationResult r =
