@@ -17,8 +17,8 @@ namespace {
 // The summary's min/max/final rows of the SI and imperial prints: V's in kt, altitude's in ft,
 // every other row the same line.
 void ExpectSummaryConverted(const std::string& si, const std::string& imperial) {
-  const std::regex row("^  (\\w+) +(\\S+) +(\\S+) +(\\S+)  (.*)$");
-  const std::string header = "min            max          final\n";
+  const std::regex row("^  (\\w+) +(\\S+) +(\\S+) +(\\S+) +(\\S+) +(\\S+)  (.*)$");
+  const std::string header = "min  at t (s)            max  at t (s)          final\n";
   const std::size_t at_si = si.find(header), at_im = imperial.find(header);
   ASSERT_NE(at_si, std::string::npos) << si;
   ASSERT_NE(at_im, std::string::npos) << imperial;
@@ -30,10 +30,12 @@ void ExpectSummaryConverted(const std::string& si, const std::string& imperial) 
     ASSERT_TRUE(std::regex_match(y, q, row)) << y;
     ++rows;
     EXPECT_EQ(p[1], q[1]);
-    const std::string unit = q[5];
+    const std::string unit = q[7];
     if (unit == "kt" || unit == "ft") {
-      EXPECT_EQ(p[5], unit == "kt" ? "m/s" : "m");
-      for (int k : {2, 3, 4}) ExpectConverted(p[k], q[k], unit == "kt" ? kKt : kFt, x + "\n" + y);
+      EXPECT_EQ(p[7], unit == "kt" ? "m/s" : "m");
+      // min, max and final converted; the times of the extremes the same.
+      for (int k : {2, 4, 6}) ExpectConverted(p[k], q[k], unit == "kt" ? kKt : kFt, x + "\n" + y);
+      for (int k : {3, 5}) EXPECT_EQ(p[k], q[k]) << x << "\n" << y;
       ++converted;
     } else {
       EXPECT_EQ(x, y);  // angles and rates stay in deg and deg/s

@@ -238,12 +238,13 @@ double SpeedToIncidence(const SpecAnalysis& a, Complex pole) {
 }
 
 // The pitch-rate damper inside pitch-attitude hold of data/loops: two closed-loop pairs, the
-// slow one (-0.18 +- 0.13i, omega_n 0.22 rad/s) the phugoid the attitude loop has damped and
-// sped up (its eigenvector is mostly speed: |u| / |w| 3.6 against the fast pair's 0.26, per the
-// checks below) and the fast one (-1.03 +- 1.40i, omega_n 1.74 rad/s) the short period the rate
-// damper has stiffened (mostly incidence); on the root locus from k = 0 the open loop's phugoid
-// (omega_n 0.07) moves out to the slow pair and its short period to the fast one. Named at the
-// design by the eigenvector's largest modal share, both read short_period.
+// slow one (-0.18 +- 0.13i, omega_n 0.22 rad/s) and the fast one (-1.03 +- 1.40i, omega_n
+// 1.74 rad/s). On the root locus from k = 0 the open loop's phugoid (omega_n 0.07) moves out to
+// the slow pair and its short period to the fast one, so a designer calls them the phugoid and
+// the short period. Attitude feedback drives the phugoid towards the zeros of theta/elevator
+// (1/T_theta1, 1/T_theta2: motions at constant attitude, i.e. heave), so at the design both
+// pairs are mostly incidence (|u| / |w| < 1): named by the eigenvector's largest modal share,
+// both read short_period, which is why the names follow the branches.
 TEST(LoopSpec, PitchExampleNamesThePhugoidAndTheShortPeriod) {
   const SpecAnalysis a =
       AnalyzeLoopSpec(Model747(), LoadLoopSpec(DataFile("loops/b747-pitch-attitude.yaml")));
@@ -254,9 +255,8 @@ TEST(LoopSpec, PitchExampleNamesThePhugoidAndTheShortPeriod) {
   const NamedPole &slow = *pairs[0], &fast = *pairs[1];  // slowest-decaying first
   EXPECT_EQ(slow.name, "phugoid");
   EXPECT_EQ(fast.name, "short_period");
-  // Physically: the phugoid is an exchange of speed and height at nearly constant incidence,
-  // the short period a pitching at nearly constant speed (notes ch. 5).
-  EXPECT_GT(SpeedToIncidence(a, slow.pole), 1.0);
+  // Both pairs mostly incidence at the design (see above): content alone cannot tell them.
+  EXPECT_LT(SpeedToIncidence(a, slow.pole), 1.0);
   EXPECT_LT(SpeedToIncidence(a, fast.pole), 1.0);
   EXPECT_LT(std::abs(slow.pole), std::abs(fast.pole));
   // The real poles: the attitude integral and the two sensors' lags.

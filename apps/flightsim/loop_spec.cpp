@@ -87,7 +87,7 @@ void WriteTable(const std::string& aircraft, const std::string& path, const Loop
                      for (const SpecFeedback& f : spec.feedback) names.push_back(f.name);
                      return Join(names);
                    }());
-  s += fmt::format("closed loop  {} ({} poles; mode: the largest share of the eigenvector)\n",
+  s += fmt::format("closed loop  {} ({} poles; mode: followed from the open loop along the gain)\n",
                    a.stable ? "STABLE" : "UNSTABLE", a.poles.size());
   for (const NamedPole& p : a.poles)
     if (p.pole.imag() >= 0) s += PoleText(p);
