@@ -3,6 +3,7 @@
 
 #include <ceres/jet.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -12,6 +13,8 @@
 
 namespace flightsim {
 namespace {
+
+constexpr double kRoundingFraction = 1e-12;
 
 // Root of f on [a, b], f(a) and f(b) of opposite signs (neither zero), by the Illinois variant
 // of false position: superlinear on a smooth f, and the bracket never lost. It stops when the
@@ -79,8 +82,13 @@ void ExtremesTracker::Observe(const StepInterpolant& step) {
   for (int i = 0; i < n_; ++i) {
     Candidate(i, a, s0_[i]);
     // An interior extremum: the derivative changes sign strictly inside the step (a zero at an
-    // end is the end's value, a candidate already).
-    if (d0_[i] != 0 && d1_[i] != 0 && (d0_[i] < 0) != (d1_[i] < 0)) {
+    // end is the end's value, a candidate already). A signal that moves less than 1e-12 of
+    // max(1, |s|) over the step is rounding (a lateral variable under a symmetric input): no
+    // printed digit can change, and its sign changes at every step would triple the run's cost.
+    const double scale = std::max({1.0, std::abs(s0_[i]), std::abs(s1_[i])});
+    const bool rounding =
+        std::max(std::abs(d0_[i]), std::abs(d1_[i])) * (b - a) < kRoundingFraction * scale;
+    if (!rounding && d0_[i] != 0 && d1_[i] != 0 && (d0_[i] < 0) != (d1_[i] < 0)) {
       const double t = IllinoisRoot(
           [&](double tc) {
             SignalsAt(step, tc, s_.data(), d_.data());
