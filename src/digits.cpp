@@ -56,22 +56,33 @@ constexpr void DivideSmall(Big& x, std::uint64_t divisor) {  // floor
   }
 }
 
-constexpr bool Bit(const Big& x, int position) {
-  return position >= 0 && position < kBigBits && ((x.limb[position / 64] >> (position % 64)) & 1);
+// The 64 bits of x from bit `start` up (bits below 0 read as 0), word by word: the table is
+// built at compile time, within the compiler's constexpr operation budget also under the
+// sanitizers' instrumentation.
+constexpr std::uint64_t BitsFrom(const Big& x, int start) {
+  if (start <= -64) return 0;
+  if (start < 0) return x.limb[0] << -start;
+  const int word = start / 64, shift = start % 64;
+  std::uint64_t v = x.limb[word] >> shift;
+  if (shift != 0 && word + 1 < 20) v |= x.limb[word + 1] << (64 - shift);
+  return v;
 }
 
 // The top 128 bits of x (nonzero) as a power of ten x 2^scale.
 constexpr PowerOfTen Top(const Big& x, int scale) {
-  int length = kBigBits;
-  while (!Bit(x, length - 1)) --length;
+  int top = 19;
+  while (x.limb[top] == 0) --top;
+  const int length = 64 * top + 64 - __builtin_clzll(x.limb[top]);
   PowerOfTen p;
-  for (int b = 0; b < 64; ++b) {
-    if (Bit(x, length - 128 + b)) p.lo |= std::uint64_t{1} << b;
-    if (Bit(x, length - 64 + b)) p.hi |= std::uint64_t{1} << b;
-  }
+  p.lo = BitsFrom(x, length - 128);
+  p.hi = BitsFrom(x, length - 64);
   p.exponent = length - 128 + scale;
+  // Exact: no bit below the 128 kept ones.
+  const int dropped = length - 128;
   p.exact = true;
-  for (int b = 0; b < length - 128; ++b) p.exact = p.exact && !Bit(x, b);
+  for (int w = 0; w < dropped / 64; ++w) p.exact = p.exact && x.limb[w] == 0;
+  if (dropped > 0 && dropped % 64 != 0)
+    p.exact = p.exact && (x.limb[dropped / 64] & ((std::uint64_t{1} << (dropped % 64)) - 1)) == 0;
   return p;
 }
 
