@@ -17,7 +17,6 @@ namespace {
 
 void SimulateStep(benchmark::State& state, flightsim::JacobianSource jacobian,
                   flightsim::IntegrationMethod method = flightsim::IntegrationMethod::kAuto,
-                  flightsim::NonlinearSolver nonlinear = flightsim::NonlinearSolver::kAuto,
                   bool extremes = false) {
   const flightsim::Aircraft ac =
       flightsim::LoadAircraft(std::string(FLIGHTSIM_DATA_DIR) + "/b747-cruise.yaml").aircraft;
@@ -29,7 +28,6 @@ void SimulateStep(benchmark::State& state, flightsim::JacobianSource jacobian,
   opt.integrator.rtol = 1e-8;
   opt.integrator.jacobian = jacobian;
   opt.integrator.method = method;
-  opt.integrator.nonlinear_solver = nonlinear;
   opt.extremes = extremes;
   flightsim::IntegratorStats stats;
   for (auto _ : state) {
@@ -56,18 +54,11 @@ void BM_Simulate747Step600sBdf(benchmark::State& state) {
 }
 BENCHMARK(BM_Simulate747Step600sBdf)->Unit(benchmark::kMillisecond);
 
-// Adams-Moulton with the fixed-point iteration instead of Newton's (NonlinearSolver: slower).
-void BM_Simulate747Step600sFixedPoint(benchmark::State& state) {
-  SimulateStep(state, flightsim::JacobianSource::kSystem, flightsim::IntegrationMethod::kAuto,
-               flightsim::NonlinearSolver::kFixedPoint);
-}
-BENCHMARK(BM_Simulate747Step600sFixedPoint)->Unit(benchmark::kMillisecond);
-
 // The default run with SimulationOptions::extremes: what finding the extremes from the dense
 // output costs.
 void BM_Simulate747Step600sExtremes(benchmark::State& state) {
   SimulateStep(state, flightsim::JacobianSource::kSystem, flightsim::IntegrationMethod::kAuto,
-               flightsim::NonlinearSolver::kAuto, true);
+               true);
 }
 BENCHMARK(BM_Simulate747Step600sExtremes)->Unit(benchmark::kMillisecond);
 

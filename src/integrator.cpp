@@ -6,7 +6,6 @@
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunmatrix/sunmatrix_dense.h>
-#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -100,19 +99,16 @@ struct MatrixDeleter {
 struct LinearSolverDeleter {
   void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); }
 };
-struct NonlinearSolverDeleter {
-  void operator()(SUNNonlinearSolver s) const { SUNNonlinSolFree(s); }
-};
 struct CvodeDeleter {
   void operator()(void* mem) const { CVodeFree(&mem); }
 };
 
 // Owns everything CVODE needs. Members are destroyed in reverse order of declaration: CVODE
-// memory, nonlinear solver, linear solver, matrix, vector, context, as SUNDIALS requires.
+// memory, linear solver, matrix, vector, context, as SUNDIALS requires.
 class Cvode {
  public:
   Cvode(const OdeCallbacks& system, const double* x0, double t0, const IntegratorOptions& options,
-        IntegrationMethod method, NonlinearSolver nonlinear_solver)
+        IntegrationMethod method)
       : state_{&system, nullptr, {}} {
     SUNContext ctx = nullptr;
     if (SUNContext_Create(nullptr, &ctx) != 0) throw NoSolutionError("SUNContext_Create failed");
@@ -138,22 +134,15 @@ class Cvode {
     Check(CVodeSetMaxNumSteps(mem, options.max_steps_per_output), "CVodeSetMaxNumSteps", t0);
     if (method == IntegrationMethod::kAdams)
       Check(CVodeSetMaxOrd(mem, kMaxAdamsOrder), "CVodeSetMaxOrd", t0);
-    if (nonlinear_solver == NonlinearSolver::kFixedPoint) {
-      // Plain functional iteration (no Anderson acceleration): no matrix, no linear solver.
-      nonlinear_.reset(SUNNonlinSol_FixedPoint(x_.get(), 0, context_.get()));
-      if (!nonlinear_) throw NoSolutionError("SUNNonlinSol_FixedPoint failed");
-      Check(CVodeSetNonlinearSolver(mem, nonlinear_.get()), "CVodeSetNonlinearSolver", t0);
-    } else {
-      // Newton iteration (CVODE's default nonlinear solver) with the dense LU of
-      // integrator_dense_lu.hpp.
-      matrix_.reset(SUNDenseMatrix(system.size, system.size, context_.get()));
-      if (!matrix_) throw NoSolutionError("SUNDenseMatrix failed");
-      solver_.reset(NewDenseLuSolver(system.size, context_.get()));
-      if (!solver_) throw NoSolutionError("NewDenseLuSolver failed");
-      Check(CVodeSetLinearSolver(mem, solver_.get(), matrix_.get()), "CVodeSetLinearSolver", t0);
-      if (system.jacobian && options.jacobian == JacobianSource::kSystem)
-        Check(CVodeSetJacFn(mem, flightsim::detail::Jacobian), "CVodeSetJacFn", t0);
-    }
+    // Newton iteration (CVODE's default nonlinear solver) with the dense LU of
+    // integrator_dense_lu.hpp.
+    matrix_.reset(SUNDenseMatrix(system.size, system.size, context_.get()));
+    if (!matrix_) throw NoSolutionError("SUNDenseMatrix failed");
+    solver_.reset(NewDenseLuSolver(system.size, context_.get()));
+    if (!solver_) throw NoSolutionError("NewDenseLuSolver failed");
+    Check(CVodeSetLinearSolver(mem, solver_.get(), matrix_.get()), "CVodeSetLinearSolver", t0);
+    if (system.jacobian && options.jacobian == JacobianSource::kSystem)
+      Check(CVodeSetJacFn(mem, flightsim::detail::Jacobian), "CVodeSetJacFn", t0);
     if (system.num_events > 0) {
       Check(CVodeRootInit(mem, system.num_events, flightsim::detail::Events), "CVodeRootInit", t0);
       std::vector<int> direction(system.num_events, -1);  // leaving: from > 0 to <= 0
@@ -164,7 +153,6 @@ class Cvode {
   void* mem() const { return mem_.get(); }
   N_Vector x() const { return x_.get(); }
   N_Vector interpolated() const { return interpolated_.get(); }
-  bool newton() const { return solver_ != nullptr; }
 
   // Throws the system's own exception if a callback stored one, else NoSolutionError with
   // CVODE's flag name and message when flag < 0.
@@ -186,7 +174,6 @@ class Cvode {
   std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> interpolated_;
   std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> matrix_;
   std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter> solver_;
-  std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NonlinearSolverDeleter> nonlinear_;
   std::unique_ptr<void, CvodeDeleter> mem_;
 };
 
@@ -218,10 +205,8 @@ IntegratorStats ReadStats(Cvode& cv, double t) {
   s.last_step = hlast;
   cv.Check(CVodeGetNonlinSolvStats(mem, &s.nonlinear_iterations, &s.nonlinear_convergence_failures),
            "CVodeGetNonlinSolvStats", t);
-  if (cv.newton()) {  // the linear solver's counters: none without one
-    cv.Check(CVodeGetNumJacEvals(mem, &s.jacobian_evaluations), "CVodeGetNumJacEvals", t);
-    cv.Check(CVodeGetNumLinRhsEvals(mem, &s.rhs_evaluations_jacobian), "CVodeGetNumLinRhsEvals", t);
-  }
+  cv.Check(CVodeGetNumJacEvals(mem, &s.jacobian_evaluations), "CVodeGetNumJacEvals", t);
+  cv.Check(CVodeGetNumLinRhsEvals(mem, &s.rhs_evaluations_jacobian), "CVodeGetNumLinRhsEvals", t);
   cv.Check(CVodeGetNumGEvals(mem, &s.event_evaluations), "CVodeGetNumGEvals", t);
   return s;
 }
@@ -379,9 +364,7 @@ IntegrationResult IntegrateErased(const OdeCallbacks& system, const double* x0,
     method = result.stats.stiffness_ratio <= kStiffnessRatio ? IntegrationMethod::kAdams
                                                              : IntegrationMethod::kBdf;
   }
-  NonlinearSolver nonlinear_solver = options.nonlinear_solver;
-  if (nonlinear_solver == NonlinearSolver::kAuto) nonlinear_solver = NonlinearSolver::kNewton;
-  Cvode cv(system, x0, span.t0, options, method, nonlinear_solver);
+  Cvode cv(system, x0, span.t0, options, method);
   AppendSample(out, span.t0, cv.x());
   // CVODE never steps past the next breakpoint (its stop time), the end when none is left.
   std::size_t next_break = 0;
@@ -446,7 +429,6 @@ IntegrationResult IntegrateErased(const OdeCallbacks& system, const double* x0,
   }
   Accumulate(totals, ReadStats(cv, t));
   totals.method = method;
-  totals.nonlinear_solver = nonlinear_solver;
   totals.stiffness_ratio = result.stats.stiffness_ratio;
   result.stats = totals;
   result.t_end = out.t.back();

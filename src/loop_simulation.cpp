@@ -7,10 +7,10 @@
 #include <cmath>
 #include <string>
 
-#include "loop_simulation_core.hpp"
 #include "flightsim/dynamics.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/inputs.hpp"
+#include "loop_simulation_core.hpp"
 
 namespace flightsim {
 namespace {

@@ -2,11 +2,11 @@
 // the PID elements) as the controller of the closed-loop core (loop_simulation_core.hpp).
 #include <cmath>
 
-#include "loop_simulation_core.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/inputs.hpp"
 #include "flightsim/loop_simulation.hpp"
 #include "flightsim/loop_spec.hpp"
+#include "loop_simulation_core.hpp"
 #include "loop_spec_stages.hpp"
 
 namespace flightsim {

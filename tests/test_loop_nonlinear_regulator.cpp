@@ -7,46 +7,31 @@
 #include <algorithm>
 #include <cmath>
 
-#include "fixtures.hpp"
 #include "flightsim/aircraft_file.hpp"
 #include "flightsim/linearize.hpp"
 #include "flightsim/loop.hpp"
 #include "flightsim/loop_simulation.hpp"
 #include "flightsim/trim.hpp"
+#include "linear_systems.hpp"
+#include "loop_fixtures.hpp"
 #include "response_at.hpp"
 
 namespace flightsim::testing {
 namespace {
 
 // The pitch hold of docs/cli/loop.md's regulator example on the 747 at its cruise trim.
-LoopDesign PitchHold() {
-  LoopDesign d;
-  d.kp = -2.0, d.ki = -0.5, d.kd = -1.0;
-  d.actuator_lag = 0.1;
-  return d;
-}
-
-struct PitchCase {
-  Aircraft aircraft;
-  TrimResult trim;
-  LoopAnalysis analysis;
-};
-const PitchCase& B747PitchHold() {
-  static const PitchCase c = [] {
-    PitchCase k;
-    k.aircraft = LoadAircraft(DataFile("b747-cruise.yaml")).aircraft;
-    k.trim = Trim(k.aircraft, {});
-    const LoopPlant plant =
-        MakeLoopPlant(Linearize(k.aircraft, k.trim, Axes::kBody), "elevator", {{"theta", 1.0}});
-    k.analysis = AnalyzeLoop(plant, PitchHold());
-    return k;
-  }();
+const TrimmedLoop& B747PitchHold() {
+  static const TrimmedLoop c = B747CruiseLoop(
+      [](const LinearizedAircraft& model, const TrimResult&) {
+        return MakeLoopPlant(model, "elevator", {{"theta", 1.0}});
+      },
+      PitchAttitudeHold());
   return c;
 }
 
 void ExpectNonlinearRegulatorFollowsLinear(LoopInput input, double amplitude, double tolerance,
                                            double recovery_tolerance) {
-  const PitchCase& c = B747PitchHold();
+  const TrimmedLoop& c = B747PitchHold();
   ASSERT_TRUE(c.analysis.stable);
   ClosedLoopInputs inputs;
   (input == kGustInput    ? inputs.gust
@@ -57,7 +42,7 @@ void ExpectNonlinearRegulatorFollowsLinear(LoopInput input, double amplitude, do
   opt.duration = duration;
   opt.rate = 10.0;
   const ClosedLoopRun run = SimulateClosedLoop(c.aircraft, c.trim, "elevator", {{"theta", 1.0}},
-                                               PitchHold(), inputs, opt);
+                                               PitchAttitudeHold(), inputs, opt);
   ASSERT_FALSE(run.simulation.stop_reason);
   const DisturbanceResponse linear = DisturbanceStep(c.analysis, input, amplitude, duration);
   ASSERT_TRUE(linear.figures);

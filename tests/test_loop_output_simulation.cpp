@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "fixtures.hpp"
 #include "flightsim/aircraft_file.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/linearize.hpp"
@@ -15,6 +14,7 @@
 #include "flightsim/loop_simulation.hpp"
 #include "flightsim/output_signals.hpp"
 #include "flightsim/trim.hpp"
+#include "loop_fixtures.hpp"
 #include "response_at.hpp"
 
 namespace flightsim::testing {
@@ -32,26 +32,17 @@ LoopDesign NzCommand() {
   return d;
 }
 
-struct NzCase {
-  Aircraft aircraft;
-  TrimResult trim;
-  LoopAnalysis analysis;
-};
-const NzCase& B747Nz() {
-  static const NzCase c = [] {
-    NzCase k;
-    k.aircraft = LoadAircraft(DataFile("b747-cruise.yaml")).aircraft;
-    k.trim = Trim(k.aircraft, {});
-    const StateSpace block =
-        OutputSignalBlock(Linearize(k.aircraft, k.trim, Axes::kBody), k.trim, "elevator", "nz");
-    k.analysis = AnalyzeLoop(LoopPlantOf(block), NzCommand());
-    return k;
-  }();
+const TrimmedLoop& B747Nz() {
+  static const TrimmedLoop c = B747CruiseLoop(
+      [](const LinearizedAircraft& model, const TrimResult& trim) {
+        return LoopPlantOf(OutputSignalBlock(model, trim, "elevator", "nz"));
+      },
+      NzCommand());
   return c;
 }
 
 ClosedLoopRun FlyNz(double reference, double duration) {
-  const NzCase& c = B747Nz();
+  const TrimmedLoop& c = B747Nz();
   SimulationOptions opt;
   opt.duration = duration;
   opt.rate = 10.0;
@@ -60,7 +51,7 @@ ClosedLoopRun FlyNz(double reference, double duration) {
 }
 
 TEST(LoopOutputSimulation, SmallNzCommandAgreesWithTheLinearClosedLoop) {
-  const NzCase& c = B747Nz();
+  const TrimmedLoop& c = B747Nz();
   ASSERT_TRUE(c.analysis.stable);
   const double r = 0.05, duration = 10.0;  // g
   const ClosedLoopRun run = FlyNz(r, duration);
@@ -82,7 +73,7 @@ TEST(LoopOutputSimulation, LargeNzCommandMeetsTheElevatorLimit) {
   // A 10 g command asks kp * 10 = -0.5 rad of elevator, beyond the file's -0.35 rad: the
   // nonlinear loop holds the elevator at its limit and its nz falls short of the linear loop's,
   // which has no limit.
-  const NzCase& c = B747Nz();
+  const TrimmedLoop& c = B747Nz();
   const double r = 10.0, duration = 10.0;
   const ClosedLoopRun run = FlyNz(r, duration);
   const ClosedLoopStep linear = ReferenceStep(c.analysis, r, duration);
@@ -101,7 +92,7 @@ TEST(LoopOutputSimulation, LargeNzCommandMeetsTheElevatorLimit) {
 }
 
 TEST(LoopOutputSimulation, NzFedStraightToTheElevatorIsAnAlgebraicLoop) {
-  const NzCase& c = B747Nz();
+  const TrimmedLoop& c = B747Nz();
   LoopDesign d = NzCommand();
   d.actuator_lag = 0;
   SimulationOptions opt;

@@ -11,6 +11,7 @@
 #include "flightsim/loop.hpp"
 #include "flightsim/loop_simulation.hpp"
 #include "flightsim/trim.hpp"
+#include "linear_systems.hpp"
 
 namespace flightsim::testing {
 namespace {
@@ -44,24 +45,18 @@ StateSpace PitchPlantByDifferences(const Aircraft& ac, const TrimResult& trim) {
   return ss;
 }
 
-LoopDesign PitchHold() {
-  LoopDesign d;
-  d.kp = -2.0, d.ki = -0.5, d.kd = -1.0;
-  d.actuator_lag = 0.1;
-  return d;
-}
-
 TEST(LoopSimulation, SmallReferenceAgreesWithTheLinearClosedLoop) {
   const Aircraft ac = LoadAircraft(DataFile("b747-cruise.yaml")).aircraft;
   const TrimResult trim = Trim(ac, {});
-  const LoopAnalysis a = AnalyzeLoop(LoopPlantOf(PitchPlantByDifferences(ac, trim)), PitchHold());
+  const LoopAnalysis a =
+      AnalyzeLoop(LoopPlantOf(PitchPlantByDifferences(ac, trim)), PitchAttitudeHold());
   ASSERT_TRUE(a.stable);
   const double r = 0.1 * kDegToRad;
   SimulationOptions opt;
   opt.duration = 20.0;
   opt.rate = 10.0;
   const ClosedLoopRun run =
-      SimulateClosedLoop(ac, trim, "elevator", {{"theta", 1.0}}, PitchHold(), r, opt);
+      SimulateClosedLoop(ac, trim, "elevator", {{"theta", 1.0}}, PitchAttitudeHold(), r, opt);
   ASSERT_FALSE(run.simulation.stop_reason);
   const ClosedLoopStep linear = ReferenceStep(a, r, 20.0);
   // Compare at the nonlinear samples (t = k/10 s) with the linear response interpolated. A
@@ -90,7 +85,7 @@ TEST(LoopSimulation, AntiWindupClampsTheIntegralAtTheElevatorLimit) {
   // it with the error pushing further the integral state does not move.
   const Aircraft ac = LoadAircraft(DataFile("b747-cruise.yaml")).aircraft;
   const TrimResult trim = Trim(ac, {});
-  LoopDesign d = PitchHold();
+  LoopDesign d = PitchAttitudeHold();
   d.kp = -3.0;
   SimulationOptions opt;
   opt.duration = 8.0;

@@ -71,6 +71,8 @@ constexpr Word kVocabulary[] = {
     {"MakeLoopPlant(measure): the gain of", "--measure: the gain of"},
     {"MakeLoopPlant(measure)", "--output/--measure"},
     {"SimulateClosedLoop(measure)", "--output/--measure"},
+    {"OutputSignalBlockAt(measure)", "--output/--measure"},
+    {"RegulatorResponsesOf(disturbance)", "--disturbance"},
     {"SimulateClosedLoop(reference)", "--reference"},
     {"ReferenceStep(amplitude)", "--reference"},
     {"SimulateClosedLoop(input)", "--input"},

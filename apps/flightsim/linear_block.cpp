@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "flightsim/analysis_signals.hpp"
 #include "flightsim/derivatives.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/linearize.hpp"
@@ -45,7 +46,9 @@ StateSpace BlockOf(const Case& c, const OperatingPoint& op, const LinearizedAirc
   const std::vector<std::pair<std::string, double>> measure = {{block.output, 1.0}};
   RequireKnownSignals(measure, "--output");
   if (!NeedsOutputSignals(measure)) return MakeStateSpace(model, block.input, block.output);
-  return OutputSignalBlockAt(c, op, block.input, measure, block.sensor_x.value_or(0));
+  return InFlagTerms([&] {
+    return OutputSignalBlockAt(c.aircraft, op, block.input, measure, block.sensor_x.value_or(0));
+  });
 }
 
 }  // namespace
@@ -73,18 +76,6 @@ void RequireKnownSignals(const std::vector<std::pair<std::string, double>>& meas
     throw InputError(flag + ": unknown signal '" + m.first + "'; legal: outputs " +
                      legal.substr(2));
   }
-}
-
-StateSpace OutputSignalBlockAt(const Case& c, const OperatingPoint& op, const std::string& input,
-                               const std::vector<std::pair<std::string, double>>& measure,
-                               double sensor_x) {
-  if (!op.trim)
-    throw InputError("--output/--measure: " + c.aircraft.name +
-                     " is a stability-derivatives file; the output signals nz, nz_sensor, "
-                     "altitude, gamma, ay need the nonlinear model's trim (an `aerodynamics` "
-                     "block)");
-  const LinearizedAircraft body = LinearModelAt(c.aircraft, op, Axes::kBody);
-  return InFlagTerms([&] { return OutputSignalBlock(body, *op.trim, input, measure, sensor_x); });
 }
 
 void RequireJsonAloneOnStdout(const CommonOptions& common, const std::string& plot_path) {

@@ -41,13 +41,6 @@ LinearCase LoadLinearCase(const CommonOptions& common, const TrimOptions& trim,
 void RequireKnownSignals(const std::vector<std::pair<std::string, double>>& measure,
                          const std::string& flag);
 
-// The block from `input` to the measured combination `measure` when it names an output signal
-// that is not a state (NeedsOutputSignals): OutputSignalBlock of the body-axes model at the
-// trim. InputError for a case without a trim (a stability-derivatives file).
-StateSpace OutputSignalBlockAt(const Case& c, const OperatingPoint& op, const std::string& input,
-                               const std::vector<std::pair<std::string, double>>& measure,
-                               double sensor_x);
-
 // --json owns stdout: with --plot - (the terminal picture on stdout) it is an InputError.
 void RequireJsonAloneOnStdout(const CommonOptions& common, const std::string& plot_path);
 

@@ -16,6 +16,7 @@
 #include "cli.hpp"
 #include "commands.hpp"
 #include "flightsim/analysis.hpp"
+#include "flightsim/analysis_signals.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/loop_simulation.hpp"
 #include "flightsim/output_signals.hpp"
@@ -163,13 +164,9 @@ Regulator MakeRegulator(const Options& o, const LoopAnalysis& a, const LoopPlant
   const DisturbanceStepSize size = DisturbanceOf(o, unit);
   g.input = size.input;
   g.unit = size.unit;
-  const double si = size.si;
-  if (g.kind == "gust" && plant.gust_B.isZero() && plant.gust_D == 0.0)
-    throw InputError("--disturbance gust: the plant " + plant.block.output + " -> " + o.input +
-                     " has no " + (plant.gust.empty() ? "gust" : plant.gust) +
-                     " input (no w or v state)");
-  g.closed = DisturbanceStep(a, g.input, si);
-  if (g.input != kNoiseInput) g.open = OpenLoopDisturbanceStep(plant, g.input, si);
+  RegulatorResponses r = RegulatorResponsesOf(plant, a, g.input, size.si);
+  g.closed = std::move(r.closed);
+  g.open = std::move(r.open);
   return g;
 }
 
@@ -651,16 +648,14 @@ void AddLoopCommand(CLI::App& app) {
     if (o->nonlinear && !op.trim)
       throw InputError(c.aircraft.name + ": --nonlinear needs an `aerodynamics` block");
     // A state, alpha, V or beta: the decoupled body-axes blocks; an output signal (nz, ...):
-    // the body-axes model's C and D rows (OutputSignalBlock).
+    // the body-axes model's C and D rows (SignalLoopPlantAt).
     RequireKnownSignals(measure, o->output.empty() ? "--measure" : "--output");
-    const bool output_signals = NeedsOutputSignals(measure);
     if (o->sensor_x && std::none_of(measure.begin(), measure.end(),
                                     [](const auto& m) { return m.first == "nz_sensor"; }))
       throw InputError("--sensor-x: places the nz_sensor output; measure nz_sensor");
-    const LoopPlant plant =
-        output_signals
-            ? LoopPlantOf(OutputSignalBlockAt(c, op, o->input, measure, o->sensor_x.value_or(0)))
-            : LoopPlantAt(c.aircraft, op, o->input, measure);
+    const LoopPlant plant = InFlagTerms([&] {
+      return SignalLoopPlantAt(c.aircraft, op, o->input, measure, o->sensor_x.value_or(0));
+    });
     if (!o->locus.empty()) {
       if (!o->csv.empty()) throw InputError("--csv: not written with --locus (use --json)");
       RunLocus(*o, c, plant);

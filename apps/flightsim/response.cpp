@@ -113,13 +113,10 @@ std::vector<int> ShownSignals() {
 
 std::string StatsText(const IntegratorStats& s, const ResponseOptions& o, const char* run = "") {
   return fmt::format(
-      "integration  {}CVODE {} ({}), rtol {:g}, atol {:g}: {} steps, "
+      "integration  {}CVODE {} (Newton, dense, exact Jacobian), rtol {:g}, atol {:g}: {} steps, "
       "{} RHS evaluations, {} Jacobian evaluations, {} error-test failures, {} restarts\n",
-      run, s.method == IntegrationMethod::kAdams ? "Adams-Moulton" : "BDF",
-      s.nonlinear_solver == NonlinearSolver::kFixedPoint ? "fixed-point iteration"
-                                                         : "Newton, dense, exact Jacobian",
-      o.rtol, o.atol, s.steps, s.rhs_evaluations, s.jacobian_evaluations, s.error_test_failures,
-      s.restarts);
+      run, s.method == IntegrationMethod::kAdams ? "Adams-Moulton" : "BDF", o.rtol, o.atol, s.steps,
+      s.rhs_evaluations, s.jacobian_evaluations, s.error_test_failures, s.restarts);
 }
 
 std::string StatsText(const Runs& runs, const ResponseOptions& o) {

@@ -14,6 +14,7 @@
 #include "flightsim/analysis.hpp"
 #include "flightsim/loop.hpp"
 #include "flightsim/response_signals.hpp"
+#include "flightsim/state_space.hpp"
 
 namespace flightsim {
 
@@ -29,11 +30,17 @@ ResponseOutputs ResponseOutputsOf(const Aircraft& aircraft, const OperatingPoint
                                   const ResponseRequest& request, const ResponseRuns& runs,
                                   double sensor_x = 0);
 
+// The block `input` -> `measure` on the output signals (nz, nz_sensor at `sensor_x` m ahead of
+// the centre of mass, altitude, gamma, ay, and states): OutputSignalBlock of the body-axes model
+// at the trim of `op`. InputError (field "OutputSignalBlockAt(measure)") without a trim.
+StateSpace OutputSignalBlockAt(const Aircraft& aircraft, const OperatingPoint& op,
+                               const std::string& input,
+                               const std::vector<std::pair<std::string, double>>& measure,
+                               double sensor_x = 0);
+
 // The plant of a loop at `op` measuring `measure`: LoopPlantAt where it names states, alpha, V
-// and beta only; where it names an output signal (NeedsOutputSignals: nz, nz_sensor at
-// `sensor_x` m ahead of the centre of mass, altitude, gamma, ay), the block of OutputSignalBlock
-// of the body-axes model at the trim, with no gust input. InputError (field "measure") for an
-// output signal without a trim.
+// and beta only; where it names an output signal (NeedsOutputSignals), LoopPlantOf the
+// OutputSignalBlockAt block, with no gust input.
 LoopPlant SignalLoopPlantAt(const Aircraft& aircraft, const OperatingPoint& op,
                             const std::string& input,
                             const std::vector<std::pair<std::string, double>>& measure,
@@ -43,8 +50,8 @@ LoopPlant SignalLoopPlantAt(const Aircraft& aircraft, const OperatingPoint& op,
 // of `plant`) to a step of `amplitude` in the disturbance `input` (kGustInput, m/s;
 // kNoiseInput, the measured signal's SI unit; kInputDisturbance, the control's: rad, throttle
 // 0..1), DisturbanceStep, and, but for the noise, the plant's alone (OpenLoopDisturbanceStep).
-// InputError (field "disturbance") for the reference input, or a gust on a plant without a gust
-// input (no w or v state: the plant of an output signal has none).
+// InputError (field "RegulatorResponsesOf(disturbance)") for the reference input, or a gust on
+// a plant without a gust input (no w or v state: the plant of an output signal has none).
 struct RegulatorResponses {
   DisturbanceResponse closed;
   std::optional<DisturbanceResponse> open;

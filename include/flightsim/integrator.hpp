@@ -68,17 +68,6 @@ enum class IntegrationMethod {
 // system (tests/test_integrator_method.cpp), is past 1000.
 inline constexpr double kStiffnessRatio = 1e3;
 
-// How CVODE solves each step's implicit corrector equation. kAuto is Newton for both methods:
-// the fixed point, tried for Adams-Moulton on the 600 s 747 elevator step, converges only for
-// steps with h |lambda| < 1 and so doubles the steps (1556 against 735, 2862 RHS against 918)
-// and is slower (3.7 against 3.2 ms CPU, bench_sim, same window).
-enum class NonlinearSolver {
-  kAuto,        // Newton
-  kNewton,      // Newton's iteration with the Jacobian (JacobianSource) and a dense LU
-  kFixedPoint,  // functional iteration: no Jacobian, no linear solves; its convergence, not the
-                // error control, then bounds the step (h |lambda| < 1)
-};
-
 struct IntegratorOptions {
   double rtol = 1e-8;  // relative tolerance, [kMinRelativeTolerance, kMaxRelativeTolerance]
   double atol =
@@ -86,7 +75,6 @@ struct IntegratorOptions {
   long max_steps_per_output = 100000;  // CVODE's mxstep, per output interval
   JacobianSource jacobian = JacobianSource::kSystem;
   IntegrationMethod method = IntegrationMethod::kAuto;
-  NonlinearSolver nonlinear_solver = NonlinearSolver::kAuto;
 };
 
 // Where and how densely to integrate. The output grid is t0 + k / rate, k = 0, 1, ..., up to
@@ -111,9 +99,8 @@ struct IntegratorStats {
   long nonlinear_iterations = 0;
   long nonlinear_convergence_failures = 0;
   long event_evaluations = 0;
-  int restarts = 0;                                             // at breakpoints
-  IntegrationMethod method = IntegrationMethod::kBdf;           // the one used (never kAuto)
-  NonlinearSolver nonlinear_solver = NonlinearSolver::kNewton;  // the one used (never kAuto)
+  int restarts = 0;                                    // at breakpoints
+  IntegrationMethod method = IntegrationMethod::kBdf;  // the one used (never kAuto)
   double stiffness_ratio = 0;  // of the Jacobian at the start, when kAuto computed it
   int last_order = 0;
   double last_step = 0;  // s
