@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "flightsim/analysis.hpp"
+#include "flightsim/analysis_signals.hpp"
 #include "flightsim/digits.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/linear_model.hpp"
@@ -54,11 +55,9 @@ std::string Csv(const Runs& runs, const std::vector<CsvColumn>& outputs) {
   return ResponseCsv(runs.Main(), extra);
 }
 
-// The --outputs columns: each run's output signals (NonlinearResponseOutputs, or
-// LinearResponseOutputs for a linear run), the main run's first, lin_* after under --compare.
-std::vector<CsvColumn> OutputColumns(const Case& c, const TrimResult& start,
-                                     const InputHistory& inputs, const Runs& runs,
-                                     double sensor_x) {
+// The --outputs columns: each run's output signals (ResponseOutputsOf), the main run's first,
+// lin_* after under --compare.
+std::vector<CsvColumn> OutputColumns(const ResponseOutputs& outputs, bool both) {
   std::vector<CsvColumn> columns;
   auto add = [&](const std::vector<ResponseOutputVector>& values, const std::string& prefix) {
     for (int i = 0; i < kNumResponseOutputs; ++i) {
@@ -67,11 +66,8 @@ std::vector<CsvColumn> OutputColumns(const Case& c, const TrimResult& start,
       columns.push_back(column);
     }
   };
-  if (runs.nonlinear)
-    add(NonlinearResponseOutputs(c.aircraft, start, inputs, *runs.nonlinear, sensor_x), "");
-  if (runs.linear)
-    add(LinearResponseOutputs(c.aircraft, start, inputs, *runs.linear, sensor_x),
-        runs.Both() ? "lin_" : "");
+  if (!outputs.nonlinear.empty()) add(outputs.nonlinear, "");
+  if (!outputs.linear.empty()) add(outputs.linear, both ? "lin_" : "");
   return columns;
 }
 
@@ -576,16 +572,19 @@ void RunResponse(const ResponseOptions& o, const ResponseInput& input, double de
   request.nonlinear = !o.linear;
   request.linear = o.linear || o.compare;
   ResponseRuns simulated = SimulateResponse(c.aircraft, op, request);
+  const std::vector<CsvColumn> outputs =
+      !o.csv.empty() && o.outputs
+          ? OutputColumns(
+                ResponseOutputsOf(c.aircraft, op, request, simulated, o.sensor_x.value_or(0)),
+                simulated.nonlinear && simulated.linear)
+          : std::vector<CsvColumn>{};
   const TrimResult& trim = simulated.start;
   Runs runs;
   runs.nonlinear = std::move(simulated.nonlinear);
   runs.linear = std::move(simulated.linear);
   runs.reference_only = !op.trim;
 
-  if (!o.csv.empty())
-    WriteFileAtomically(o.csv, Csv(runs, o.outputs ? OutputColumns(c, trim, request.inputs, runs,
-                                                                   o.sensor_x.value_or(0))
-                                                   : std::vector<CsvColumn>{}));
+  if (!o.csv.empty()) WriteFileAtomically(o.csv, Csv(runs, outputs));
   if (o.stats) std::cerr << StatsText(runs, o);
   if (!o.plot.empty()) DrawPlot(ResponsePlot(c, trim, input, runs), o.plot);
   if (o.common.json)
