@@ -80,11 +80,11 @@ void ExpectNonlinearRegulatorFollowsLinear(LoopInput input, double amplitude, do
 }
 
 TEST(LoopNonlinearRegulator, SmallGustAgreesWithTheLinearClosedLoop) {
-  // 4 %: the slow tail (t > 12 s) parts by up to 2.7 % of the peak, where the phugoid's speed
-  // and height changes dominate theta (second-order terms, and the density's change with height
-  // the linear block leaves out).
-  ExpectNonlinearRegulatorFollowsLinear(kGustInput, 0.5, 0.04,
-                                        2.5);  // the tail: 1.8 s  // m/s of w_g
+  // A 0.5 m/s w_g. 4 % of the peak: the slow tail (t > 12 s) parts by up to 2.7 %, where the
+  // phugoid's speed and height changes dominate theta (second-order terms, and the height and
+  // its density change, which the 4-state block [u, w, q, theta] leaves out). Recovery within
+  // 2.5 s: the tail crosses the 5 % band slowly (16.5 s nonlinear against 18.3 s linear).
+  ExpectNonlinearRegulatorFollowsLinear(kGustInput, 0.5, 0.04, 2.5);
 }
 
 TEST(LoopNonlinearRegulator, SmallInputDisturbanceAgreesWithTheLinearClosedLoop) {
