@@ -15,12 +15,14 @@
 #include <exception>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "flightsim/errors.hpp"
 #include "integrator_dense_lu.hpp"
+#include "integrator_step_polynomial.hpp"
 #include "integrator_vector_ops.hpp"
 
 namespace flightsim::detail {
@@ -123,6 +125,8 @@ class Cvode {
     UseOptimisedSerialOps(x_.get());
     interpolated_.reset(N_VClone(x_.get()));
     if (!interpolated_) throw NoSolutionError("N_VClone failed");
+    polynomial_.emplace(x_.get(), system.size);
+    if (!polynomial_->vector()) throw NoSolutionError("StepPolynomial: allocation failed");
     mem_.reset(
         CVodeCreate(method == IntegrationMethod::kAdams ? CV_ADAMS : CV_BDF, context_.get()));
     if (!mem_) throw NoSolutionError("CVodeCreate failed");
@@ -153,6 +157,7 @@ class Cvode {
   void* mem() const { return mem_.get(); }
   N_Vector x() const { return x_.get(); }
   N_Vector interpolated() const { return interpolated_.get(); }
+  StepPolynomial& polynomial() { return *polynomial_; }
 
   // Throws the system's own exception if a callback stored one, else NoSolutionError with
   // CVODE's flag name and message when flag < 0.
@@ -172,22 +177,46 @@ class Cvode {
   std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> context_;
   std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> x_;
   std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> interpolated_;
+  std::optional<StepPolynomial> polynomial_;  // the output samples' vector (before mem_: CVODE
+                                              // never holds it)
   std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> matrix_;
   std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter> solver_;
   std::unique_ptr<void, CvodeDeleter> mem_;
 };
 
-void AppendSample(Trajectory& out, double t, N_Vector x) {
+void AppendSample(Trajectory& out, double t, const double* x) {
   out.t.push_back(t);
-  const double* data = N_VGetArrayPointer(x);
-  out.x.insert(out.x.end(), data, data + out.size);
+  out.x.insert(out.x.end(), x, x + out.size);
 }
 
-// The state at `t` inside CVODE's last step, from its interpolating polynomial.
-void AppendInterpolated(Cvode& cv, Trajectory& out, double t) {
-  cv.Check(CVodeGetDky(cv.mem(), t, 0, cv.interpolated()), "CVodeGetDky", t);
-  AppendSample(out, t, cv.interpolated());
-}
+// The output samples inside CVODE's last step, from its interpolating polynomial: the first by
+// CVodeGetDky, the others by the step's polynomial when that call showed its form
+// (integrator_step_polynomial.hpp), else each by CVodeGetDky.
+class StepOutputs {
+ public:
+  explicit StepOutputs(Cvode& cv) : cv_(cv) {}
+
+  void Append(Trajectory& out, double t) {
+    StepPolynomial& polynomial = cv_.polynomial();
+    if (captured_) {
+      polynomial.Evaluate(t);
+    } else {
+      cv_.Check(CVodeGetDky(cv_.mem(), t, 0, polynomial.vector()), "CVodeGetDky", t);
+      if (first_) {
+        double tn, h;
+        cv_.Check(CVodeGetCurrentTime(cv_.mem(), &tn), "CVodeGetCurrentTime", t);
+        cv_.Check(CVodeGetLastStep(cv_.mem(), &h), "CVodeGetLastStep", t);
+        captured_ = polynomial.Capture(t, tn, h);
+        first_ = false;
+      }
+    }
+    AppendSample(out, t, polynomial.values());
+  }
+
+ private:
+  Cvode& cv_;
+  bool first_ = true, captured_ = false;
+};
 
 IntegratorStats ReadStats(Cvode& cv, double t) {
   IntegratorStats s;
@@ -365,7 +394,7 @@ IntegrationResult IntegrateErased(const OdeCallbacks& system, const double* x0,
                                                              : IntegrationMethod::kBdf;
   }
   Cvode cv(system, x0, span.t0, options, method);
-  AppendSample(out, span.t0, cv.x());
+  AppendSample(out, span.t0, N_VGetArrayPointer(cv.x()));
   // CVODE never steps past the next breakpoint (its stop time), the end when none is left.
   std::size_t next_break = 0;
   const auto set_stop_time = [&](double t) {
@@ -398,21 +427,22 @@ IntegrationResult IntegrateErased(const OdeCallbacks& system, const double* x0,
     cv.Check(flag, "CVode", t);
     ++steps_since_stop;
     ObserveStep(on_step, cv, t_start, t);
+    StepOutputs step_outputs(cv);
     if (flag == CV_ROOT_RETURN) {
       for (; k < stops.size() && stops[k].t < t; ++k)
-        if (stops[k].output) AppendInterpolated(cv, out, stops[k].t);
+        if (stops[k].output) step_outputs.Append(out, stops[k].t);
       std::vector<int> found(system.num_events);
       cv.Check(CVodeGetRootInfo(cv.mem(), found.data()), "CVodeGetRootInfo", t);
       for (int i = 0; i < system.num_events && result.stop_event < 0; ++i)
         if (found[i] != 0) result.stop_event = i;
-      AppendSample(out, t, cv.x());
+      AppendSample(out, t, N_VGetArrayPointer(cv.x()));
       break;
     }
     // Every stop this step reached; a breakpoint only ever at the step's end (the stop time).
     for (; k < stops.size() && stops[k].t <= t; ++k) {
       const Stop& stop = stops[k];
       steps_since_stop = 0;
-      if (stop.output) AppendInterpolated(cv, out, stop.t);
+      if (stop.output) step_outputs.Append(out, stop.t);
       if (stop.breakpoint) {
         // Restart at the discontinuity: the history before it says nothing about f after it.
         // CVODE returned at the stop time exactly, its state there in cv.x().

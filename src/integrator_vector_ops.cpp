@@ -111,14 +111,18 @@ booleantype InvTest(N_Vector x, N_Vector z) {
   return all_nonzero;
 }
 
-// z = sum_k c[k] X[k]; z may be X[0].
+// z = sum_k c[k] X[k]; z may be X[0]. The vectors' data pointers are read once and the sum is
+// taken vector by vector (each pass a contiguous, vectorisable loop over z): CVODE calls this
+// for every interpolated output (CVodeGetDky sums order + 1 vectors).
 int LinearCombination(int nvec, double* c, N_Vector* X, N_Vector z) {
   double* zd = Data(z);
   const sunindextype n = Length(z);
-  for (sunindextype i = 0; i < n; ++i) {
-    double sum = c[0] * Data(X[0])[i];
-    for (int k = 1; k < nvec; ++k) sum += c[k] * Data(X[k])[i];
-    zd[i] = sum;
+  const double* x0 = Data(X[0]);
+  for (sunindextype i = 0; i < n; ++i) zd[i] = c[0] * x0[i];
+  for (int k = 1; k < nvec; ++k) {
+    const double* xk = Data(X[k]);
+    const double ck = c[k];
+    for (sunindextype i = 0; i < n; ++i) zd[i] += ck * xk[i];
   }
   return 0;
 }

@@ -161,6 +161,7 @@ SimulationResult Run(const Ode& ode, const TrimResult& trim, const InputHistory&
     tr.x.resize((k + 1) * tr.size);
     break;
   }
+  result.controls.reserve(tr.t.size());
   for (double t : tr.t) result.controls.push_back(trim.u + inputs.At(t).controls);
   result.trajectory = std::move(tr);
   return result;

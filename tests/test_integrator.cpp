@@ -90,6 +90,58 @@ TEST(Integrator, EventStopsTheRunAtTheRoot) {
   EXPECT_EQ(r.trajectory.t.size(), 47u);  // 0, 0.1, ..., 4.5 and the root at 4.5160 s
 }
 
+// Every output sample inside a step is CVODE's interpolant there to the last bit (the integrator
+// sums the step's polynomial itself after one CVodeGetDky: integrator_step_polynomial.hpp):
+// checked against CVodeGetDky through the step hook at the same times, with many outputs a step
+// (rtol 1e-6, 50 Hz), by Adams and by BDF, across a breakpoint and up to an event's root.
+void ExpectOutputsAreTheInterpolant(const IntegrationResult& r,
+                                    const std::vector<std::pair<double, Eigen::VectorXd>>& ref) {
+  std::size_t checked = 0;
+  for (std::size_t k = 1; k < r.trajectory.t.size(); ++k) {
+    for (const auto& [t, x] : ref) {
+      if (t != r.trajectory.t[k]) continue;
+      for (int i = 0; i < r.trajectory.size; ++i) EXPECT_EQ(r.trajectory.State(k)[i], x[i]) << t;
+      ++checked;
+    }
+  }
+  // Every sample but the start (and the root's, CVODE's own state there) was checked.
+  EXPECT_EQ(checked + (r.stop_event >= 0 ? 1 : 0), r.trajectory.t.size() - 1);
+  // More than two outputs a step: the polynomial's own sums, not only the first call's.
+  EXPECT_GT(ref.size(), 2 * static_cast<std::size_t>(r.stats.steps));
+}
+
+TEST(Integrator, OutputsAreCvodesInterpolantBitForBit) {
+  constexpr double kRate = 50.0;
+  const auto run = [&](const auto& ode, const Eigen::VectorXd& x0, const IntegrationSpan& span,
+                       IntegrationMethod method) {
+    std::vector<std::pair<double, Eigen::VectorXd>> ref;
+    IntegratorOptions opt;
+    opt.rtol = 1e-6;
+    opt.method = method;
+    const IntegrationResult r = Integrate(ode, x0, span, opt, [&](const StepInterpolant& s) {
+      for (long k = 1;; ++k) {
+        const double t = span.t0 + k * (1.0 / span.rate);
+        if (t > s.t_end()) break;
+        if (t <= s.t_start()) continue;
+        Eigen::VectorXd x(s.size());
+        s.Evaluate(t, 0, x.data());
+        ref.emplace_back(t, x);
+      }
+    });
+    ExpectOutputsAreTheInterpolant(r, ref);
+    return r;
+  };
+  for (IntegrationMethod method : {IntegrationMethod::kAdams, IntegrationMethod::kBdf}) {
+    const IntegrationResult linear = run(LinearOdeWithJacobian{{TestMatrix()}},
+                                         Eigen::Vector3d(1.0, -0.5, 2.0),
+                                         {0.0, 20.0, kRate, {7.0}}, method);
+    EXPECT_EQ(linear.stats.restarts, 1);
+    const IntegrationResult falling =
+        run(Falling{}, Eigen::Vector2d(100.0, 0.0), {0.0, 10.0, kRate, {}}, method);
+    EXPECT_EQ(falling.stop_event, 0);
+  }
+}
+
 struct Throwing {
   int Size() const { return 1; }
   void Rhs(double t, const double*, double* f) const {
