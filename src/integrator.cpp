@@ -13,6 +13,7 @@
 #include <complex>
 #include <cstdlib>
 #include <exception>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -142,6 +143,7 @@ class Cvode {
     // integrator_dense_lu.hpp.
     matrix_.reset(SUNDenseMatrix(system.size, system.size, context_.get()));
     if (!matrix_) throw NoSolutionError("SUNDenseMatrix failed");
+    UseOptimisedDenseOps(matrix_.get());
     solver_.reset(NewDenseLuSolver(system.size, context_.get()));
     if (!solver_) throw NoSolutionError("NewDenseLuSolver failed");
     Check(CVodeSetLinearSolver(mem, solver_.get(), matrix_.get()), "CVodeSetLinearSolver", t0);
@@ -328,16 +330,20 @@ std::vector<Stop> MergeStops(const IntegrationSpan& span) {
   const double tol = kMergeUlps * std::numeric_limits<double>::epsilon() * scale;
   const double dt = 1.0 / span.rate;
   const long n_grid = static_cast<long>(std::floor((span.t_final - span.t0) / dt + 1e-9));
-  std::vector<Stop> stops;
-  stops.reserve(n_grid + 2 + span.breakpoints.size());
+  std::vector<Stop> grid, breaks, stops;
+  grid.reserve(n_grid + 1);
   for (long k = 1; k <= n_grid; ++k)
-    stops.push_back({std::min(span.t0 + k * dt, span.t_final), true, false});
-  if (stops.empty() || stops.back().t < span.t_final - 1e-9 * dt)
-    stops.push_back({span.t_final, true, false});
+    grid.push_back({std::min(span.t0 + k * dt, span.t_final), true, false});
+  if (grid.empty() || grid.back().t < span.t_final - 1e-9 * dt)
+    grid.push_back({span.t_final, true, false});
   for (double b : span.breakpoints)
-    if (b > span.t0 + tol && b < span.t_final - tol) stops.push_back({b, false, true});
-  std::stable_sort(stops.begin(), stops.end(),
-                   [](const Stop& a, const Stop& b) { return a.t < b.t; });
+    if (b > span.t0 + tol && b < span.t_final - tol) breaks.push_back({b, false, true});
+  // In time order, an output before a breakpoint at the same time (the grid is in order).
+  const auto earlier = [](const Stop& a, const Stop& b) { return a.t < b.t; };
+  std::stable_sort(breaks.begin(), breaks.end(), earlier);
+  stops.reserve(grid.size() + breaks.size());
+  std::merge(grid.begin(), grid.end(), breaks.begin(), breaks.end(), std::back_inserter(stops),
+             earlier);
   std::vector<Stop> merged;
   merged.reserve(stops.size());
   for (const Stop& s : stops) {

@@ -42,13 +42,13 @@ void Destroy(N_Vector v) {
   N_VFreeEmpty(v);
 }
 
-// CVodeGetDky's coefficients for k = 0, zn[q] first: s^q, ..., s, 1, each a product of s's from
-// 1, as CVODE forms them.
+// CVodeGetDky's coefficients for k = 0, zn[q] first: s^q, ..., s, 1, each s^j the product
+// 1 s s ... s taken left to right as CVODE forms it, here from s^(j-1) (the same roundings).
 void Coefficients(double s, int terms, double* c) {
-  for (int m = 0; m < terms; ++m) {
-    double product = 1.0;
-    for (int i = 0; i < terms - 1 - m; ++i) product *= s;
-    c[m] = product;
+  double power = 1.0;
+  for (int m = terms - 1; m >= 0; --m) {
+    c[m] = power;
+    power *= s;
   }
 }
 

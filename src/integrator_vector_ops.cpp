@@ -1,6 +1,6 @@
-// The operations of integrator_vector_ops.hpp: plain loops over NV_DATA_S, each with the meaning
-// SUNDIALS documents for it. A result may be one of the operands (CVODE writes z = a x + b z),
-// so every loop reads an element before it writes it.
+// The operations of integrator_vector_ops.hpp: plain loops over NV_DATA_S and SM_DATA_D, each
+// with the meaning SUNDIALS documents for it. A result may be one of the operands (CVODE writes z =
+// a x + b z), so every loop reads an element before it writes it.
 #include "integrator_vector_ops.hpp"
 
 #include <algorithm>
@@ -161,7 +161,43 @@ int WrmsNormVectorArray(int nvec, N_Vector* X, N_Vector* W, double* norms) {
   return 0;
 }
 
+// B = A, of the same size (CVODE saves its Jacobian and restores the Newton matrix from it).
+int MatrixCopy(SUNMatrix A, SUNMatrix B) {
+  if (SM_ROWS_D(A) != SM_ROWS_D(B) || SM_COLUMNS_D(A) != SM_COLUMNS_D(B)) return SUNMAT_ILL_INPUT;
+  std::copy_n(SM_DATA_D(A), SM_LDATA_D(A), SM_DATA_D(B));
+  return SUNMAT_SUCCESS;
+}
+
+// A = c A + I (the Newton matrix I - gamma J from J).
+int MatrixScaleAddI(double c, SUNMatrix A) {
+  double* a = SM_DATA_D(A);
+  const sunindextype rows = SM_ROWS_D(A), diagonal = std::min(rows, SM_COLUMNS_D(A));
+  for (sunindextype k = 0, n = SM_LDATA_D(A); k < n; ++k) a[k] *= c;
+  for (sunindextype j = 0; j < diagonal; ++j) a[j * rows + j] += 1.0;
+  return SUNMAT_SUCCESS;
+}
+
+int MatrixZero(SUNMatrix A) {
+  std::fill_n(SM_DATA_D(A), SM_LDATA_D(A), 0.0);
+  return SUNMAT_SUCCESS;
+}
+
+// A new matrix of A's size with these operations (CVODE's saved Jacobian is a clone).
+SUNMatrix MatrixClone(SUNMatrix A) {
+  SUNMatrix B = SUNDenseMatrix(SM_ROWS_D(A), SM_COLUMNS_D(A), A->sunctx);
+  if (B) UseOptimisedDenseOps(B);
+  return B;
+}
+
 }  // namespace
+
+void UseOptimisedDenseOps(SUNMatrix A) {
+  SUNMatrix_Ops ops = A->ops;
+  ops->copy = MatrixCopy;
+  ops->scaleaddi = MatrixScaleAddI;
+  ops->zero = MatrixZero;
+  ops->clone = MatrixClone;
+}
 
 void UseOptimisedSerialOps(N_Vector v) {
   N_Vector_Ops ops = v->ops;

@@ -132,9 +132,9 @@ TEST(Integrator, OutputsAreCvodesInterpolantBitForBit) {
     return r;
   };
   for (IntegrationMethod method : {IntegrationMethod::kAdams, IntegrationMethod::kBdf}) {
-    const IntegrationResult linear = run(LinearOdeWithJacobian{{TestMatrix()}},
-                                         Eigen::Vector3d(1.0, -0.5, 2.0),
-                                         {0.0, 20.0, kRate, {7.0}}, method);
+    const IntegrationResult linear =
+        run(LinearOdeWithJacobian{{TestMatrix()}}, Eigen::Vector3d(1.0, -0.5, 2.0),
+            {0.0, 20.0, kRate, {7.0}}, method);
     EXPECT_EQ(linear.stats.restarts, 1);
     const IntegrationResult falling =
         run(Falling{}, Eigen::Vector2d(100.0, 0.0), {0.0, 10.0, kRate, {}}, method);

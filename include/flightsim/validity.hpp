@@ -43,9 +43,23 @@ inline std::array<double, kNumValidityLimits> ValidityMargins(const StateVector<
           kMaxAbsTheta - std::abs(x[kTheta])};
 }
 
+// True when every margin is positive with at least a degree of angle to spare, decided without
+// the inverse trigonometric functions (|w| < u tan 88 deg and |v| < V sin 88 deg bound |alpha|
+// and |beta| by 88 deg): the common case of a simulation's samples, where ModelValidity is
+// checked at every one. False says nothing.
+inline bool ClearlyValid(const StateVector<double>& x, const Environment& env) {
+  static const double kTan88 = std::tan(88.0 * kDegToRad), kSin88 = std::sin(88.0 * kDegToRad);
+  const double altitude = env.reference_altitude - x[kZ];
+  const double V = x.segment<3>(kU).norm();
+  return x.allFinite() && altitude > 0.0 && altitude < kIsaCeiling && V > kMinAirspeed &&
+         x[kU] > 0.0 && std::abs(x[kW]) < kTan88 * x[kU] && std::abs(x[kV]) < kSin88 * V &&
+         std::abs(x[kTheta]) < kMaxAbsTheta;
+}
+
 // Returns why the state is outside the model's validity, or nothing when inside.
 inline std::optional<std::string> ModelValidity(const StateVector<double>& x,
                                                 const Environment& env) {
+  if (ClearlyValid(x, env)) return std::nullopt;
   if (!x.allFinite()) return "the state is not finite";
   const std::array<double, kNumValidityLimits> margins = ValidityMargins(x, env);
   for (int i = 0; i < kNumValidityLimits; ++i)
