@@ -27,6 +27,24 @@
 #include "integrator_vector_ops.hpp"
 
 namespace flightsim::detail {
+
+int StepSampler::At(double t, int k) {
+  if (!tried_) {
+    tried_ = true;
+    const int flag = CVodeGetDky(mem_, t, 0, polynomial_.vector());
+    if (flag < 0) return flag;
+    double tn, h;
+    captured_ = CVodeGetCurrentTime(mem_, &tn) == CV_SUCCESS &&
+                CVodeGetLastStep(mem_, &h) == CV_SUCCESS && polynomial_.Capture(t, tn, h);
+    if (k == 0) return flag;  // CVODE's own sum at t
+  }
+  if (!captured_) return CVodeGetDky(mem_, t, k, polynomial_.vector());
+  polynomial_.Evaluate(t, k);
+  return CV_SUCCESS;
+}
+
+const double* StepSampler::values() const { return polynomial_.values(); }
+
 namespace {
 
 // Output samples of one run: 1e6 rows of 21 columns is ~170 MB of trajectory and CSV.
@@ -124,8 +142,6 @@ class Cvode {
     // CVODE's vectors are clones of this one and copy its operations.
     Check(N_VEnableFusedOps_Serial(x_.get(), SUNTRUE), "N_VEnableFusedOps_Serial", t0);
     UseOptimisedSerialOps(x_.get());
-    interpolated_.reset(N_VClone(x_.get()));
-    if (!interpolated_) throw NoSolutionError("N_VClone failed");
     polynomial_.emplace(x_.get(), system.size);
     if (!polynomial_->vector()) throw NoSolutionError("StepPolynomial: allocation failed");
     mem_.reset(
@@ -158,7 +174,6 @@ class Cvode {
 
   void* mem() const { return mem_.get(); }
   N_Vector x() const { return x_.get(); }
-  N_Vector interpolated() const { return interpolated_.get(); }
   StepPolynomial& polynomial() { return *polynomial_; }
 
   // Throws the system's own exception if a callback stored one, else NoSolutionError with
@@ -178,7 +193,6 @@ class Cvode {
   CallbackState state_;
   std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> context_;
   std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> x_;
-  std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> interpolated_;
   std::optional<StepPolynomial> polynomial_;  // the output samples' vector (before mem_: CVODE
                                               // never holds it)
   std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> matrix_;
@@ -191,34 +205,11 @@ void AppendSample(Trajectory& out, double t, const double* x) {
   out.x.insert(out.x.end(), x, x + out.size);
 }
 
-// The output samples inside CVODE's last step, from its interpolating polynomial: the first by
-// CVodeGetDky, the others by the step's polynomial when that call showed its form
-// (integrator_step_polynomial.hpp), else each by CVodeGetDky.
-class StepOutputs {
- public:
-  explicit StepOutputs(Cvode& cv) : cv_(cv) {}
-
-  void Append(Trajectory& out, double t) {
-    StepPolynomial& polynomial = cv_.polynomial();
-    if (captured_) {
-      polynomial.Evaluate(t);
-    } else {
-      cv_.Check(CVodeGetDky(cv_.mem(), t, 0, polynomial.vector()), "CVodeGetDky", t);
-      if (first_) {
-        double tn, h;
-        cv_.Check(CVodeGetCurrentTime(cv_.mem(), &tn), "CVodeGetCurrentTime", t);
-        cv_.Check(CVodeGetLastStep(cv_.mem(), &h), "CVodeGetLastStep", t);
-        captured_ = polynomial.Capture(t, tn, h);
-        first_ = false;
-      }
-    }
-    AppendSample(out, t, polynomial.values());
-  }
-
- private:
-  Cvode& cv_;
-  bool first_ = true, captured_ = false;
-};
+// An output sample inside CVODE's last step.
+void AppendInterpolated(Cvode& cv, StepSampler& step, Trajectory& out, double t) {
+  cv.Check(step.At(t, 0), "CVodeGetDky", t);
+  AppendSample(out, t, step.values());
+}
 
 IntegratorStats ReadStats(Cvode& cv, double t) {
   IntegratorStats s;
@@ -362,9 +353,9 @@ std::vector<Stop> MergeStops(const IntegrationSpan& span) {
 }
 
 // Hands CVODE's last step, [t_start, t_end], to the hook (when there is one).
-void ObserveStep(const StepHook& on_step, Cvode& cv, double t_start, double t_end) {
-  if (on_step && t_end > t_start)
-    on_step(StepInterpolant(cv.mem(), cv.interpolated(), NV_LENGTH_S(cv.x()), t_start, t_end));
+void ObserveStep(const StepHook& on_step, StepSampler& step, int size, double t_start,
+                 double t_end) {
+  if (on_step && t_end > t_start) on_step(StepInterpolant(step, size, t_start, t_end));
 }
 
 }  // namespace
@@ -432,11 +423,11 @@ IntegrationResult IntegrateErased(const OdeCallbacks& system, const double* x0,
     const int flag = CVode(cv.mem(), stops[k].t, cv.x(), &t, CV_ONE_STEP);
     cv.Check(flag, "CVode", t);
     ++steps_since_stop;
-    ObserveStep(on_step, cv, t_start, t);
-    StepOutputs step_outputs(cv);
+    StepSampler step(cv.mem(), cv.polynomial());
+    ObserveStep(on_step, step, system.size, t_start, t);
     if (flag == CV_ROOT_RETURN) {
       for (; k < stops.size() && stops[k].t < t; ++k)
-        if (stops[k].output) step_outputs.Append(out, stops[k].t);
+        if (stops[k].output) AppendInterpolated(cv, step, out, stops[k].t);
       std::vector<int> found(system.num_events);
       cv.Check(CVodeGetRootInfo(cv.mem(), found.data()), "CVodeGetRootInfo", t);
       for (int i = 0; i < system.num_events && result.stop_event < 0; ++i)
@@ -448,7 +439,7 @@ IntegrationResult IntegrateErased(const OdeCallbacks& system, const double* x0,
     for (; k < stops.size() && stops[k].t <= t; ++k) {
       const Stop& stop = stops[k];
       steps_since_stop = 0;
-      if (stop.output) step_outputs.Append(out, stop.t);
+      if (stop.output) AppendInterpolated(cv, step, out, stop.t);
       if (stop.breakpoint) {
         // Restart at the discontinuity: the history before it says nothing about f after it.
         // CVODE returned at the stop time exactly, its state there in cv.x().
@@ -476,13 +467,11 @@ IntegrationResult IntegrateErased(const OdeCallbacks& system, const double* x0,
 namespace flightsim {
 
 void StepInterpolant::Evaluate(double t, int k, double* out) const {
-  auto* v = static_cast<N_Vector>(scratch_);
-  const int flag = CVodeGetDky(mem_, t, k, v);
-  if (flag < 0)
+  if (sampler_->At(t, k) < 0)
     throw NoSolutionError(
         "StepInterpolant::Evaluate: CVodeGetDky failed at t = " + FormatNumber(t) + " s (step " +
         FormatNumber(t_start_) + " to " + FormatNumber(t_end_) + " s)");
-  const double* data = N_VGetArrayPointer(v);
+  const double* data = sampler_->values();
   std::copy(data, data + size_, out);
 }
 

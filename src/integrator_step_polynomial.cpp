@@ -42,13 +42,20 @@ void Destroy(N_Vector v) {
   N_VFreeEmpty(v);
 }
 
-// CVodeGetDky's coefficients for k = 0, zn[q] first: s^q, ..., s, 1, each s^j the product
-// 1 s s ... s taken left to right as CVODE forms it, here from s^(j-1) (the same roundings).
-void Coefficients(double s, int terms, double* c) {
-  double power = 1.0;
-  for (int m = terms - 1; m >= 0; --m) {
-    c[m] = power;
-    power *= s;
+// CVodeGetDky's coefficients of the k-th derivative (k = 0, 1), zn[q] first: for each j from q
+// down to k, j (k = 1) times s^(j - k), the products taken left to right from 1 as CVODE forms
+// them, so that every rounding is the same (for k = 0 each s^j is s^(j - 1) s).
+void Coefficients(double s, int terms, int k, double* c) {
+  if (k == 0) {
+    double power = 1.0;
+    for (int m = terms - 1; m >= 0; --m, power *= s) c[m] = power;
+    return;
+  }
+  for (int m = 0; m < terms - 1; ++m) {
+    const int j = terms - 1 - m;
+    double product = 1.0 * j;
+    for (int i = 0; i < j - 1; ++i) product *= s;
+    c[m] = product;
   }
 }
 
@@ -88,7 +95,7 @@ bool StepPolynomial::Capture(double t, double tn, double h) {
   const double s = (t - tn) / h;
   if (content.terms < 2 || s == 0.0) return false;  // at tn every h gives the same sum
   double c[kMaxTerms];
-  Coefficients(s, content.terms, c);
+  Coefficients(s, content.terms, 0, c);
   for (int m = 0; m < content.terms; ++m)
     if (c[m] != content.c[m]) return false;
   tn_ = tn;
@@ -96,11 +103,16 @@ bool StepPolynomial::Capture(double t, double tn, double h) {
   return true;
 }
 
-void StepPolynomial::Evaluate(double t) {
+void StepPolynomial::Evaluate(double t, int k) {
   Content& content = ContentOf(vector_);
   double c[kMaxTerms];
-  Coefficients((t - tn_) / h_, content.terms, c);
-  content.sum(content.terms, c, content.x, vector_);
+  Coefficients((t - tn_) / h_, content.terms, k, c);
+  // zn[q], ..., zn[k]: the first terms - k of the remembered vectors.
+  content.sum(content.terms - k, c, content.x, vector_);
+  if (k == 0) return;
+  // CVODE's h^-1 (SUNRpowerI: 1 / (1 h)) and N_VScale through the vector's operation.
+  const double r = 1.0 / (1.0 * h_);
+  vector_->ops->nvscale(r, vector_, vector_);
 }
 
 }  // namespace flightsim::detail

@@ -3,7 +3,8 @@
 //
 // CVodeGetDky(t, 0) sums the Nordsieck array zn[0..q] of the step that ended at tn, with step h,
 // as dky = sum_j s^j zn[j], s = (t - tn) / h, in one N_VLinearCombination over zn[q], ..., zn[0]
-// dispatched on dky's operations (SUNDIALS 5 and 6). At 10 Hz the 600 s 747 step has about eight
+// dispatched on dky's operations (SUNDIALS 5 and 6); CVodeGetDky(t, 1) sums j s^(j-1) zn[j] over
+// zn[q], ..., zn[1] and scales by 1 / h. At 10 Hz the 600 s 747 step has about eight
 // output times a step, and each call's checks and coefficient loops, which Debian compiles
 // without optimisation, cost a quarter of the run. So the output vector is one whose linear
 // combination also remembers its operands: after one CVodeGetDky into it the step's other output
@@ -34,8 +35,9 @@ class StepPolynomial {
   // current time and last step): true when the call's sum had the polynomial's form, and then
   // Evaluate gives the polynomial at the step's other times.
   bool Capture(double t, double tn, double h);
-  // The polynomial at t into vector()'s values, as CVodeGetDky(t, 0) would (Capture true).
-  void Evaluate(double t);
+  // The polynomial (k = 0) or its derivative (k = 1) at t into vector()'s values, as
+  // CVodeGetDky(t, k) would (after a Capture that returned true).
+  void Evaluate(double t, int k);
 
  private:
   N_Vector vector_ = nullptr;

@@ -4,7 +4,9 @@ include(GoogleTest)
 # One test binary over every tests/test_*.cpp; the CLI tests run the real flightsim executable.
 file(GLOB FLIGHTSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(flightsim_tests ${FLIGHTSIM_TEST_SOURCES})
-target_link_libraries(flightsim_tests PRIVATE flightsim flightsim_cli_io Ceres::ceres GTest::gtest GTest::gtest_main)
+# SUNDIALS directly too: the step polynomial is tested against a bare CVODE run.
+target_link_libraries(flightsim_tests PRIVATE flightsim flightsim_cli_io Ceres::ceres GTest::gtest GTest::gtest_main
+  SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 target_compile_options(flightsim_tests PRIVATE ${FLIGHTSIM_WARNINGS})
 target_compile_definitions(flightsim_tests PRIVATE
   FLIGHTSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

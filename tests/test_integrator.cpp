@@ -90,10 +90,10 @@ TEST(Integrator, EventStopsTheRunAtTheRoot) {
   EXPECT_EQ(r.trajectory.t.size(), 47u);  // 0, 0.1, ..., 4.5 and the root at 4.5160 s
 }
 
-// Every output sample inside a step is CVODE's interpolant there to the last bit (the integrator
-// sums the step's polynomial itself after one CVodeGetDky: integrator_step_polynomial.hpp):
-// checked against CVodeGetDky through the step hook at the same times, with many outputs a step
-// (rtol 1e-6, 50 Hz), by Adams and by BDF, across a breakpoint and up to an event's root.
+// Every output sample is the interpolant of the step it falls in, as the step hook reads it at
+// the same time, to the last bit: with many outputs a step (rtol 1e-6, 50 Hz), by Adams and by
+// BDF, across a breakpoint and up to an event's root. (That the step's polynomial is CVODE's
+// CVodeGetDky to the last bit is test_integrator_step_polynomial.cpp.)
 void ExpectOutputsAreTheInterpolant(const IntegrationResult& r,
                                     const std::vector<std::pair<double, Eigen::VectorXd>>& ref) {
   std::size_t checked = 0;

@@ -123,12 +123,37 @@ struct IntegrationResult {
   double t_end = 0;     // t_final, or the time of that event (an extra, off-grid sample)
 };
 
+namespace detail {
+
+class StepPolynomial;
+
+// CVODE's last step's interpolating polynomial, read at times inside the step (src/integrator.cpp:
+// the first read by CVodeGetDky, the others from the same polynomial summed in the library,
+// src/integrator_step_polynomial.hpp).
+class StepSampler {
+ public:
+  StepSampler(void* cvode_memory, StepPolynomial& polynomial)
+      : mem_(cvode_memory), polynomial_(polynomial) {}
+  // The k-th derivative (0 or 1) of the interpolated state at t into values(); CVODE's flag
+  // (negative: refused).
+  int At(double t, int k);
+  const double* values() const;
+
+ private:
+  void* mem_;
+  StepPolynomial& polynomial_;
+  bool tried_ = false, captured_ = false;
+};
+
+}  // namespace detail
+
 // One internal step of CVODE, from t_start to t_end, and its interpolating polynomial (CVODE's
-// dense output: CVodeGetDky), valid inside the step. Handed to a StepHook after every step.
+// dense output, as CVodeGetDky gives it), valid inside the step. Handed to a StepHook after
+// every step.
 class StepInterpolant {
  public:
-  StepInterpolant(void* cvode_memory, void* scratch, int size, double t_start, double t_end)
-      : mem_(cvode_memory), scratch_(scratch), size_(size), t_start_(t_start), t_end_(t_end) {}
+  StepInterpolant(detail::StepSampler& sampler, int size, double t_start, double t_end)
+      : sampler_(&sampler), size_(size), t_start_(t_start), t_end_(t_end) {}
   double t_start() const { return t_start_; }
   double t_end() const { return t_end_; }
   int size() const { return size_; }
@@ -137,8 +162,7 @@ class StepInterpolant {
   void Evaluate(double t, int k, double* out) const;
 
  private:
-  void* mem_;      // CVODE's memory
-  void* scratch_;  // an N_Vector of the state's size
+  detail::StepSampler* sampler_;
   int size_;
   double t_start_, t_end_;
 };
