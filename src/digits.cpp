@@ -9,12 +9,16 @@
 // 2^65 units below a half; only then, and for infinities and NaNs, std::to_chars decides. A half
 // computed exactly is a tie only where P is exact (10^0..10^55: 5^k fits in 128 bits); otherwise
 // f P* lies above it.
+//
+// Each precision is one instantiation of the same template, WriteDigitsOf<D>, chosen once a
+// call: its powers of ten, its digit count and its layout's bounds are constants there.
 #include "flightsim/digits.hpp"
 
 #include <array>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
+#include <utility>
 
 namespace flightsim {
 namespace {
@@ -140,51 +144,64 @@ inline std::uint64_t MultiplyHigh(std::uint64_t a, std::uint64_t b, std::uint64_
   return static_cast<std::uint64_t>(product >> 64);
 }
 
-// The `digits` significant digits of f 2^q (f nonzero), rounded to nearest (a tie to even), as
-// an integer m of exactly `digits` digits and the decimal exponent e of the first; false where
-// the product's error leaves the rounding undecided (the file's comment).
-bool RoundDigits(std::uint64_t f, int q, int digits, std::uint64_t& m, int& e) {
-  const int shift = __builtin_clzll(f);
-  f <<= shift;
-  q -= shift;                  // 2^(q + 63) <= |v| < 2^(q + 64)
-  e = FloorLog10Pow2(q + 63);  // floor(log10 |v|), or one less
-  for (int attempt = 0; attempt < 2; ++attempt) {
-    const PowerOfTen& p = kPowers[digits - 1 - e - kMinPower];
-    // The product's top 128 bits w2 w1 first, from f hi alone: below the whole f P* by less
-    // than 2^64 + 2 units of w1 (f lo < 2^128, f (P* - P) < 2^65), so less than 2 of w2's.
-    std::uint64_t w1;
-    std::uint64_t w2 = MultiplyHigh(f, p.hi, w1);
-    // |v| 10^k = (w2 w1 w0) 2^(q + exponent): the fraction is the low `t` bits of w2, w1, w0.
-    const int t = -(q + p.exponent) - 128;
-    if (t < 2 || t > 63) return false;  // not reached: the value is 10^(d-1)..10^(d+1)
-    if ((w2 >> t) >= kTen[digits]) {    // the estimate was one low
-      ++e;
-      continue;
-    }
-    const std::uint64_t mask = (std::uint64_t{1} << t) - 1, half = std::uint64_t{1} << (t - 1);
-    std::uint64_t fraction = w2 & mask;
-    bool up = fraction > half || (fraction == half && w1 != 0);
-    if (fraction + 2 >= half && fraction <= half && !up) {
-      // Within the error of the half: the whole 192-bit product f P, below f P* by less than
-      // 2^65 units of w0.
-      std::uint64_t w0;
-      const std::uint64_t carry = MultiplyHigh(f, p.lo, w0);
-      w1 += carry;
-      w2 += w1 < carry;
-      fraction = w2 & mask;
-      if (fraction > half || (fraction == half && (w1 | w0) != 0)) {
-        up = true;
-      } else if (fraction == half) {
-        up = !p.exact || (w2 >> t) % 2 == 1;  // inexact: the exact product is above the half
-      } else if (fraction == half - 1 && w1 >= ~std::uint64_t{1}) {
-        return false;  // within 2^65 below the half
-      }
-    }
-    m = (w2 >> t) + up;
-    if (m == kTen[digits]) m = kTen[digits - 1], ++e;  // 9.99..5 -> 10.0
-    return m >= kTen[digits - 1] && m < kTen[digits];
+// The rounding where the first product leaves it within its error of the half (rare, so out of
+// line): the whole 192-bit product f P, below f P* by less than 2^65 units of w0. `rest` and
+// `half` are in units of w2's last bit (RoundDigits); `w1` the product's second word; `low` P's
+// second word; `odd` the parity of the digits. 1 rounds up, 0 down, -1 undecided (within 2^65
+// below the half).
+[[gnu::noinline]] int RoundNearHalf(std::uint64_t f, const PowerOfTen& p, std::uint64_t rest,
+                                    std::uint64_t half, std::uint64_t w1, bool odd) {
+  std::uint64_t w0;
+  const std::uint64_t carry = MultiplyHigh(f, p.lo, w0);
+  w1 += carry;
+  rest += w1 < carry;  // no carry out of `rest`: it is at most the half, below its range's top
+  if (rest > half || (rest == half && (w1 | w0) != 0)) return 1;
+  if (rest == half) return !p.exact || odd;  // inexact: the exact product is above the half
+  if (rest == half - 1 && w1 >= ~std::uint64_t{1}) return -1;
+  return 0;
+}
+
+// The D significant digits of f 2^q (2^63 <= f < 2^64), rounded to nearest (a tie to even), as an
+// integer m of exactly D digits and the decimal exponent e of the first; false where the
+// product's error leaves the rounding undecided (the file's comment). The exponent's estimate
+// may be one low, so the product's integer part N has D or D + 1 digits; at D + 1 the digits
+// are N / 10 and the last digit of N joins the fraction (the rest below the digits, compared
+// with a half of 5 units of that digit), so the product is never made twice. Whether to round
+// up (for about half the values, at random) and whether the rest lies near the half are
+// decided without a branch: as branches they were mispredicted about half the time, a fifth
+// of the time of a CSV's number (docs/performance.md).
+template <int D>
+inline bool RoundDigits(std::uint64_t f, int q, std::uint64_t& m, int& e) {
+  constexpr std::uint64_t kLow = kTen[D - 1], kHigh = kTen[D];
+  const int e0 = FloorLog10Pow2(q + 63);  // floor(log10 |v|), or one less
+  const PowerOfTen& p = kPowers[D - 1 - e0 - kMinPower];
+  // The product's top 128 bits w2 w1 first, from f hi alone: below the whole f P* by less than
+  // 2^64 + 2 units of w1 (f lo < 2^128, f (P* - P) < 2^65), so less than 2 of w2's.
+  std::uint64_t w1;
+  const std::uint64_t w2 = MultiplyHigh(f, p.hi, w1);
+  // |v| 10^k = (w2 w1 w0) 2^(q + exponent): the fraction is the low `t` bits of w2, w1, w0;
+  // t is 4 to 63 (the integer part is 10^(D-1) - 1 to 10^(D+1)), and at most 60 where the
+  // integer part has D + 1 digits (at least 10).
+  const int t = -(q + p.exponent) - 128;
+  if (__builtin_expect(t < 2 || t > 63, 0)) return false;  // not reached
+  const std::uint64_t n = w2 >> t, fraction = w2 & ((std::uint64_t{1} << t) - 1);
+  const bool longer = n >= kHigh;  // the estimate was one low
+  const std::uint64_t tenth = n / 10;
+  const std::uint64_t digits = longer ? tenth : n;
+  const std::uint64_t rest = longer ? (n - 10 * tenth) << t | fraction : fraction;
+  const std::uint64_t half = longer ? std::uint64_t{5} << t : std::uint64_t{1} << (t - 1);
+  // Up where rest w1 is above half 0; undecided within the first product's error (2 units of
+  // rest) below the half, or on it with w1 = 0.
+  int up = (static_cast<u128>(rest) << 64 | w1) > static_cast<u128>(half) << 64;
+  if (__builtin_expect(half - rest <= 2 && !up, 0)) {
+    up = RoundNearHalf(f, p, rest, half, w1, digits % 2 == 1);
+    if (up < 0) return false;
   }
-  return false;
+  m = digits + static_cast<std::uint64_t>(up);
+  const bool carry = m == kHigh;  // 9.99..5 -> 10.0
+  m = carry ? kLow : m;
+  e = e0 + longer + carry;
+  return __builtin_expect(m >= kLow && m < kHigh, 1);
 }
 
 constexpr char kDigitPairs[] =
@@ -204,8 +221,35 @@ std::uint64_t EightDigits(std::uint32_t n) {
   return (twos << 8) - (((twos * 103) >> 10) & 0xF000F000F000FULL) * ((10ULL << 8) - 1);
 }
 
-// Trailing zeros of the 8 digits of EightDigits's word (nonzero).
-int TrailingZeroDigits(std::uint64_t word) { return __builtin_clzll(word) / 8; }
+// The N digits of m < 10^N (1 <= N <= 16; leading zeros included) as values 0..9, the first in
+// the lowest byte: beyond 8, the first N - 8 (m / 10^8) and the last 8 made at once, the first
+// one or two without the word's lanes.
+template <int N>
+u128 DigitBytes(std::uint64_t m) {
+  if constexpr (N <= 8) {
+    return EightDigits(static_cast<std::uint32_t>(m)) >> (8 * (8 - N));
+  } else {
+    const std::uint64_t head = m / 100000000;
+    const std::uint64_t tail = EightDigits(static_cast<std::uint32_t>(m % 100000000));
+    std::uint64_t head_bytes;
+    if constexpr (N == 9) {
+      head_bytes = head;
+    } else if constexpr (N == 10) {
+      const std::uint64_t tens = (head * 103) >> 10;  // head / 10 for head < 100
+      head_bytes = tens | (head - 10 * tens) << 8;
+    } else {
+      head_bytes = EightDigits(static_cast<std::uint32_t>(head)) >> (8 * (16 - N));
+    }
+    return head_bytes | static_cast<u128>(tail) << (8 * (N - 8));
+  }
+}
+
+// The digits of DigitBytes's word up to its last nonzero one (0 for none).
+int SignificantBytes(u128 raw) {
+  const auto high = static_cast<std::uint64_t>(raw >> 64), low = static_cast<std::uint64_t>(raw);
+  if (high != 0) return 16 - __builtin_clzll(high) / 8;
+  return low != 0 ? 8 - __builtin_clzll(low) / 8 : 0;
+}
 
 // Stores the bytes of a word at p (lowest byte first).
 template <typename Word>
@@ -225,65 +269,70 @@ void StoreWithPoint(char* p, u128 text, int before) {
   p[16] = static_cast<char>(text >> 120);
 }
 
-}  // namespace
+// Infinities, NaNs and an undecided rounding: std::to_chars, whose general format at a
+// precision is printf's %g.
+[[gnu::noinline]] char* WriteByToChars(char* first, double v, int digits) {
+  return std::to_chars(first, first + MaxDigitsChars(digits), v, std::chars_format::general, digits)
+      .ptr;
+}
 
-char* WriteDigits(char* first, double v, int digits) {
+// WriteDigits at D digits.
+template <int D>
+char* WriteDigitsOf(char* first, double v) {
   std::uint64_t bits;
   std::memcpy(&bits, &v, sizeof bits);
-  char* p = first;
-  if (bits >> 63) *p++ = '-';
+  *first = '-';  // kept only for a negative value: the digits start after it, else over it
+  char* p = first + (bits >> 63);
   const int biased = static_cast<int>((bits >> 52) & 0x7ff);
-  std::uint64_t f = bits & ((std::uint64_t{1} << 52) - 1);
-  if (biased == 0x7ff)  // inf, nan
-    return std::to_chars(first, first + MaxDigitsChars(digits), v, std::chars_format::general,
-                         digits)
-        .ptr;
-  if (biased == 0 && f == 0) {
-    *p = '0';
-    return p + 1;
+  // |v| = f 2^q, f's top bit set.
+  std::uint64_t f = bits << 11 | std::uint64_t{1} << 63;
+  int q = biased - 1075 - 11;
+  if (__builtin_expect(biased == 0x7ff, 0)) return WriteByToChars(first, v, D);  // inf, nan
+  if (__builtin_expect(biased == 0, 0)) {                                        // 0, subnormal
+    f = bits << 12;
+    if (f == 0) {
+      *p = '0';
+      return p + 1;
+    }
+    const int shift = __builtin_clzll(f);
+    f <<= shift;
+    q = -1074 - 12 - shift;
   }
-  if (biased != 0) f |= std::uint64_t{1} << 52;
   std::uint64_t m = 0;
   int e = 0;
-  if (!RoundDigits(f, biased == 0 ? -1074 : biased - 1075, digits, m, e))
-    return std::to_chars(first, first + MaxDigitsChars(digits), v, std::chars_format::general,
-                         digits)
-        .ptr;
+  if (__builtin_expect(!RoundDigits<D>(f, q, m, e), 0)) return WriteByToChars(first, v, D);
   // The digits as text, first digit in the lowest byte: at 17 digits the first in `lead`, then
-  // 16 in `text` (the rest of m 10^(16 - digits) at fewer, so left-aligned); `significant`
-  // digits in all without the trailing zeros. Then %g's layout: d.ddde+XX outside
-  // 1e-4 <= |v| < 10^digits, else fixed. Every part is stored from registers, whole words (past
-  // the end: kDigitsRoom), and never read back.
+  // 16 in `text`, else all D (the bytes after them '0'); `significant` digits in all without the
+  // trailing zeros. Then %g's layout: d.ddde+XX outside 1e-4 <= |v| < 10^D,
+  // else fixed. Every part is stored from registers, whole words (past the end: kDigitsRoom),
+  // and never read back.
+  constexpr bool kLead = D == 17;
   char lead = 0;
-  if (digits == 17) {
+  if (kLead) {
     lead = static_cast<char>('0' + m / kTen[16]);
     m %= kTen[16];
-  } else {
-    m *= kTen[16 - digits];
   }
-  const std::uint64_t upper = EightDigits(static_cast<std::uint32_t>(m / 100000000)),
-                      lower = EightDigits(static_cast<std::uint32_t>(m % 100000000));
-  const int significant = (lead != 0) + (lower != 0   ? 16 - TrailingZeroDigits(lower)
-                                         : upper != 0 ? 8 - TrailingZeroDigits(upper)
-                                                      : 0);
+  constexpr int kText = kLead ? 16 : D;
+  const u128 raw = DigitBytes<kText>(m);
+  const int significant = kLead + SignificantBytes(raw);
   constexpr std::uint64_t kZeros = 0x3030303030303030ULL;
-  const u128 text = (upper + kZeros) | static_cast<u128>(lower + kZeros) << 64;
+  const u128 text = raw + (static_cast<u128>(kZeros) << 64 | kZeros);
   if (e < 0 && e >= -4) {  // 0.000ddd
     Store(p, 0x303030303030ULL << 16 | std::uint64_t{'.'} << 8 | '0');
     p += 1 - e;
-    if (lead != 0) *p++ = lead;
+    if (kLead) *p++ = lead;
     Store(p, text);
-    return p + significant - (lead != 0);
+    return p + significant - kLead;
   }
-  if (lead != 0) *p++ = lead;
-  if (e < 0 || e >= digits) {
-    if (lead != 0) {
+  if (kLead) *p++ = lead;
+  if (e < 0 || e >= D) {
+    if (kLead) {
       *p = '.';
       Store(p + 1, text);
     } else {
       StoreWithPoint(p, text, 1);
     }
-    p += significant > 1 ? significant + 1 - (lead != 0) : 1 - (lead != 0);
+    p += significant > 1 ? significant + 1 - kLead : 1 - kLead;
     const int x = e < 0 ? -e : e;
     std::uint64_t exponent = 'e' | (e < 0 ? '-' : '+') << 8;
     if (x >= 100) {
@@ -300,8 +349,26 @@ char* WriteDigits(char* first, double v, int digits) {
   }
   // ddd.ddd: the first e + 1 digits (zeros where the digits end), the point, the rest.
   const int whole = e + 1;
-  StoreWithPoint(p, text, whole - (lead != 0));
-  return p + (significant <= whole ? whole : significant + 1) - (lead != 0);
+  StoreWithPoint(p, text, whole - kLead);
+  return p + (significant <= whole ? whole : significant + 1) - kLead;
+}
+
+template <int... D>
+constexpr std::array<char* (*)(char*, double), sizeof...(D)> Writers(
+    std::integer_sequence<int, D...>) {
+  return {&WriteDigitsOf<D + 1>...};
+}
+
+// WriteDigitsOf<digits> for digits 1..17, chosen once a call.
+constexpr std::array<char* (*)(char*, double), 17> kWriters =
+    Writers(std::make_integer_sequence<int, 17>{});
+
+}  // namespace
+
+char* WriteDigits(char* first, double v, int digits) {
+  constexpr int kMost = static_cast<int>(kWriters.size());
+  if (__builtin_expect(digits < 1 || digits > kMost, 0)) digits = digits < 1 ? 1 : kMost;
+  return kWriters[digits - 1](first, v);
 }
 
 }  // namespace flightsim

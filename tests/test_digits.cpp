@@ -51,6 +51,20 @@ TEST(Digits, SpecialValuesAndTheEdgesOfTheFixedForm) {
     ExpectLikePrintf(v);
 }
 
+// A precision outside 1..17 is the nearest of them: 0 is printf's "%.0g" (one digit), 18 and
+// beyond are 17 digits (a double's shortest round trip never needs more).
+TEST(Digits, PrecisionsOutsideOneToSeventeenAreTheNearest) {
+  for (double v : {0.0, -1.0, 1.0 / 3.0, -2.5e-300, 6.02214076e23}) {
+    char expected[64], written[kDigitsRoom];
+    std::snprintf(expected, sizeof expected, "%.0g", v);
+    EXPECT_EQ(std::string(written, WriteDigits(written, v, 0)), expected);
+    EXPECT_EQ(std::string(written, WriteDigits(written, v, -5)), expected);
+    std::snprintf(expected, sizeof expected, "%.17g", v);
+    EXPECT_EQ(std::string(written, WriteDigits(written, v, 18)), expected);
+    EXPECT_EQ(std::string(written, WriteDigits(written, v, 1000)), expected);
+  }
+}
+
 TEST(Digits, RandomDoublesOfEveryExponent) {
   std::mt19937_64 random(14);
   for (int i = 0; i < 20000; ++i) {

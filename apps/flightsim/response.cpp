@@ -485,22 +485,26 @@ std::string ResponseCsv(const SimulationResult& r, const std::vector<CsvColumn>&
   for (const char* name : kResponseSignalNames) out.append(",").append(name);
   for (const CsvColumn& c : extra) out.append(",").append(c.name);
   out += '\n';
-  // The rows written in place into room for the longest numbers (and the words WriteDigits
-  // stores past the last), then cut to what they took.
-  const std::size_t header = out.size(), columns = 1 + kNumResponseSignals + extra.size();
-  out.resize(header + r.trajectory.t.size() * columns * (MaxDigitsChars(10) + 1) + kDigitsRoom);
-  char* p = out.data() + header;
-  const auto column = [&p](double v) {
-    *p++ = ',';
-    p = WriteDigits(p, v == 0.0 ? 0.0 : v, 10);  // -0 prints as 0
-  };
+  // Room reserved for the longest rows, not filled (a resize would zero and fault in all of it
+  // before a byte is written): each row is written in place into a buffer with room for its
+  // longest numbers (and the words WriteDigits stores past the last), then appended, so only
+  // what the CSV takes is ever touched.
+  const std::size_t columns = 1 + kNumResponseSignals + extra.size(),
+                    longest_row = columns * (MaxDigitsChars(10) + 1);
+  out.reserve(out.size() + r.trajectory.t.size() * longest_row);
+  std::vector<char> row(longest_row + kDigitsRoom);
   for (std::size_t k = 0; k < r.trajectory.t.size(); ++k) {
+    char* p = row.data();
+    const auto column = [&p](double v) {
+      *p++ = ',';
+      p = WriteDigits(p, v == 0.0 ? 0.0 : v, 10);  // -0 prints as 0
+    };
     p = WriteDigits(p, r.trajectory.t[k], 10);
     for (double v : ResponseSignalsAt(r, k)) column(v);
     for (const CsvColumn& c : extra) column(c.values[k]);
     *p++ = '\n';
+    out.append(row.data(), p);
   }
-  out.resize(static_cast<std::size_t>(p - out.data()));
   return out;
 }
 

@@ -22,6 +22,7 @@ constexpr int kDigitsRoom = 32;
 // ten (src/digits.cpp says how and why it is exact); only a value whose rounding lies within that
 // product's error of a half, and infinities and NaNs, go to std::to_chars (docs/performance.md,
 // BM_FormatDigits; tests/test_digits.cpp compares it with snprintf over millions of values).
+// A `digits` outside 1..17 is taken as the nearest of them (0 as printf's "%.0g" does).
 char* WriteDigits(char* first, double v, int digits);
 
 // The same appended to `out`.
