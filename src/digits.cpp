@@ -149,8 +149,8 @@ inline std::uint64_t MultiplyHigh(std::uint64_t a, std::uint64_t b, std::uint64_
 // `half` are in units of w2's last bit (RoundDigits); `w1` the product's second word; `low` P's
 // second word; `odd` the parity of the digits. 1 rounds up, 0 down, -1 undecided (within 2^65
 // below the half).
-[[gnu::noinline]] int RoundNearHalf(std::uint64_t f, const PowerOfTen& p, std::uint64_t rest,
-                                    std::uint64_t half, std::uint64_t w1, bool odd) {
+inline int RoundNearHalf(std::uint64_t f, const PowerOfTen& p, std::uint64_t rest,
+                         std::uint64_t half, std::uint64_t w1, bool odd) {
   std::uint64_t w0;
   const std::uint64_t carry = MultiplyHigh(f, p.lo, w0);
   w1 += carry;
@@ -159,6 +159,22 @@ inline std::uint64_t MultiplyHigh(std::uint64_t a, std::uint64_t b, std::uint64_
   if (rest == half) return !p.exact || odd;  // inexact: the exact product is above the half
   if (rest == half - 1 && w1 >= ~std::uint64_t{1}) return -1;
   return 0;
+}
+
+// The width of the fraction in the product's top word (RoundDigits) at D digits for |v| = f 2^q,
+// f's top bit set.
+template <int D>
+constexpr int FractionWidth(int q) {
+  return -(q + kPowers[D - 1 - FloorLog10Pow2(q + 63) - kMinPower].exponent) - 128;
+}
+
+// Whether FractionWidth is 2 to 63 (the shifts defined, the half a bit of the word) at every q a
+// double has: 2^-1074 = 2^63 2^-1137 up to the largest binade, 2^1023 = 2^63 2^960.
+template <int D>
+constexpr bool FractionWidthsFit() {
+  for (int q = -1137; q <= 960; ++q)
+    if (FractionWidth<D>(q) < 2 || FractionWidth<D>(q) > 63) return false;
+  return true;
 }
 
 // The D significant digits of f 2^q (2^63 <= f < 2^64), rounded to nearest (a tie to even), as an
@@ -170,8 +186,9 @@ inline std::uint64_t MultiplyHigh(std::uint64_t a, std::uint64_t b, std::uint64_
 // up (for about half the values, at random) and whether the rest lies near the half are
 // decided without a branch: as branches they were mispredicted about half the time, a fifth
 // of the time of a CSV's number (docs/performance.md).
-template <int D>
+template <int D, bool kWhole>
 inline bool RoundDigits(std::uint64_t f, int q, std::uint64_t& m, int& e) {
+  static_assert(FractionWidthsFit<D>());
   constexpr std::uint64_t kLow = kTen[D - 1], kHigh = kTen[D];
   const int e0 = FloorLog10Pow2(q + 63);  // floor(log10 |v|), or one less
   const PowerOfTen& p = kPowers[D - 1 - e0 - kMinPower];
@@ -180,10 +197,9 @@ inline bool RoundDigits(std::uint64_t f, int q, std::uint64_t& m, int& e) {
   std::uint64_t w1;
   const std::uint64_t w2 = MultiplyHigh(f, p.hi, w1);
   // |v| 10^k = (w2 w1 w0) 2^(q + exponent): the fraction is the low `t` bits of w2, w1, w0;
-  // t is 4 to 63 (the integer part is 10^(D-1) - 1 to 10^(D+1)), and at most 60 where the
-  // integer part has D + 1 digits (at least 10).
-  const int t = -(q + p.exponent) - 128;
-  if (__builtin_expect(t < 2 || t > 63, 0)) return false;  // not reached
+  // t is 2 to 63 at every exponent (FractionWidthsFit, at compile time; in fact 6 to 62), and
+  // at most 60 where the integer part has D + 1 digits (at least 10, and w2 < 2^64).
+  const int t = FractionWidth<D>(q);
   const std::uint64_t n = w2 >> t, fraction = w2 & ((std::uint64_t{1} << t) - 1);
   const bool longer = n >= kHigh;  // the estimate was one low
   const std::uint64_t tenth = n / 10;
@@ -194,6 +210,7 @@ inline bool RoundDigits(std::uint64_t f, int q, std::uint64_t& m, int& e) {
   // rest) below the half, or on it with w1 = 0.
   int up = (static_cast<u128>(rest) << 64 | w1) > static_cast<u128>(half) << 64;
   if (__builtin_expect(half - rest <= 2 && !up, 0)) {
+    if (!kWhole) return false;  // WriteDigitsOf<D, true> decides
     up = RoundNearHalf(f, p, rest, half, w1, digits % 2 == 1);
     if (up < 0) return false;
   }
@@ -247,8 +264,8 @@ u128 DigitBytes(std::uint64_t m) {
 // The digits of DigitBytes's word up to its last nonzero one (0 for none).
 int SignificantBytes(u128 raw) {
   const auto high = static_cast<std::uint64_t>(raw >> 64), low = static_cast<std::uint64_t>(raw);
-  if (high != 0) return 16 - __builtin_clzll(high) / 8;
-  return low != 0 ? 8 - __builtin_clzll(low) / 8 : 0;
+  if (high != 0) return 16 - static_cast<int>(static_cast<unsigned>(__builtin_clzll(high)) / 8);
+  return low != 0 ? 8 - static_cast<int>(static_cast<unsigned>(__builtin_clzll(low)) / 8) : 0;
 }
 
 // Stores the bytes of a word at p (lowest byte first).
@@ -257,16 +274,21 @@ void Store(char* p, Word w) {
   std::memcpy(p, &w, sizeof w);
 }
 
-// The 16 characters of `text` at p with a point after the first `before` (0 to 16): 17 bytes.
+// The 16 characters of `text` at p with a point after the first `before` (0 to 16): the text
+// whole, then over it from p + before + 1 the text from its character `before` on, and the
+// point between; stores to p + before + 17. (At 16 the second store is the text again, past
+// the point, where no caller reads.)
 void StoreWithPoint(char* p, u128 text, int before) {
-  if (before >= 16) {
-    Store(p, text);
-    p[16] = '.';
-    return;
-  }
-  const u128 head = text & ((static_cast<u128>(1) << (8 * before)) - 1);
-  Store(p, head | static_cast<u128>('.') << (8 * before) | (text - head) << 8);
-  p[16] = static_cast<char>(text >> 120);
+  Store(p, text);
+  Store(p + before + 1, text >> (8 * (before & 15)));
+  p[before] = '.';
+}
+
+// The two characters of n < 100.
+std::uint64_t DigitPair(int n) {
+  std::uint16_t pair;
+  std::memcpy(&pair, kDigitPairs + 2 * n, sizeof pair);
+  return pair;
 }
 
 // Infinities, NaNs and an undecided rounding: std::to_chars, whose general format at a
@@ -276,8 +298,17 @@ void StoreWithPoint(char* p, u128 text, int before) {
       .ptr;
 }
 
-// WriteDigits at D digits.
+template <int D, bool kWhole = false>
+char* WriteDigitsOf(char* first, double v);
+
 template <int D>
+[[gnu::noinline]] char* NearHalf(char* first, double v) {
+  return WriteDigitsOf<D, true>(first, v);
+}
+
+// WriteDigits at D digits; kWhole: the rounding decided by the whole 192-bit product where the
+// first 128 bits leave it near a half (RoundDigits).
+template <int D, bool kWhole>
 char* WriteDigitsOf(char* first, double v) {
   std::uint64_t bits;
   std::memcpy(&bits, &v, sizeof bits);
@@ -300,7 +331,13 @@ char* WriteDigitsOf(char* first, double v) {
   }
   std::uint64_t m = 0;
   int e = 0;
-  if (__builtin_expect(!RoundDigits<D>(f, q, m, e), 0)) return WriteByToChars(first, v, D);
+  if (__builtin_expect(!RoundDigits<D, kWhole>(f, q, m, e), 0)) {
+    // Within the first product's error of a half: again with the whole product, out of line
+    // (so that nothing is kept across a call on the common path); within its error too (not
+    // reached by any CSV number), std::to_chars.
+    if constexpr (kWhole) return WriteByToChars(first, v, D);
+    return NearHalf<D>(first, v);
+  }
   // The digits as text, first digit in the lowest byte: at 17 digits the first in `lead`, then
   // 16 in `text`, else all D (the bytes after them '0'); `significant` digits in all without the
   // trailing zeros. Then %g's layout: d.ddde+XX outside 1e-4 <= |v| < 10^D,
@@ -336,15 +373,11 @@ char* WriteDigitsOf(char* first, double v) {
     const int x = e < 0 ? -e : e;
     std::uint64_t exponent = 'e' | (e < 0 ? '-' : '+') << 8;
     if (x >= 100) {
-      exponent |= static_cast<std::uint64_t>('0' + x / 100) << 16;
-      exponent |= static_cast<std::uint64_t>(kDigitPairs[2 * (x % 100)]) << 24;
-      exponent |= static_cast<std::uint64_t>(kDigitPairs[2 * (x % 100) + 1]) << 32;
+      exponent |= static_cast<std::uint64_t>('0' + x / 100) << 16 | DigitPair(x % 100) << 24;
       Store(p, exponent);
       return p + 5;
     }
-    exponent |= static_cast<std::uint64_t>(kDigitPairs[2 * x]) << 16;
-    exponent |= static_cast<std::uint64_t>(kDigitPairs[2 * x + 1]) << 24;
-    Store(p, exponent);
+    Store(p, exponent | DigitPair(x) << 16);
     return p + 4;
   }
   // ddd.ddd: the first e + 1 digits (zeros where the digits end), the point, the rest.

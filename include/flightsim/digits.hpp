@@ -13,7 +13,7 @@ constexpr int MaxDigitsChars(int digits) { return digits + 7; }
 
 // The room WriteDigits needs at `first`, at any `digits`: it stores whole words, so it may
 // change up to this many bytes from `first` though it returns an end within MaxDigitsChars.
-constexpr int kDigitsRoom = 32;
+constexpr int kDigitsRoom = 40;
 
 // Writes `v` with `digits` (1 to 17) significant digits exactly as printf's "%.<digits>g" writes
 // it in the C locale ("inf", "-inf", "nan", "-nan" included) at `first`, which has room for
