@@ -3,8 +3,11 @@
 // a x + b z), so every loop reads an element before it writes it.
 #include "integrator_vector_ops.hpp"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+
+#include "flightsim/types.hpp"
 
 namespace flightsim::detail {
 namespace {
@@ -15,7 +18,12 @@ double* Data(N_Vector v) { return NV_DATA_S(v); }
 void LinearSum(double a, N_Vector x, double b, N_Vector y, N_Vector z) {
   const double *xd = Data(x), *yd = Data(y);
   double* zd = Data(z);
-  for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
+  const sunindextype n = Length(z);
+  if (a == 1.0 && b == 1.0) {  // CVODE's prediction, q (q + 1) / 2 sums a step: 1 x is x
+    for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i] + yd[i];
+    return;
+  }
+  for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
 }
 
 void Const(double c, N_Vector z) { std::fill_n(Data(z), Length(z), c); }
@@ -117,6 +125,14 @@ booleantype InvTest(N_Vector x, N_Vector z) {
 int LinearCombination(int nvec, double* c, N_Vector* X, N_Vector z) {
   double* zd = Data(z);
   const sunindextype n = Length(z);
+  if (n == kNumStates) {  // the aircraft's: the sum held in registers, in the same order
+    using State = Eigen::Matrix<double, kNumStates, 1>;
+    State sum = c[0] * Eigen::Map<const State>(Data(X[0]));
+    for (int k = 1; k < nvec; ++k) sum += c[k] * Eigen::Map<const State>(Data(X[k]));
+    Eigen::Map<State> out(zd);
+    out = sum;
+    return 0;
+  }
   const double* x0 = Data(X[0]);
   for (sunindextype i = 0; i < n; ++i) zd[i] = c[0] * x0[i];
   for (int k = 1; k < nvec; ++k) {
