@@ -466,6 +466,25 @@ IntegrationResult IntegrateErased(const OdeCallbacks& system, const double* x0,
 
 namespace flightsim {
 
+namespace {
+constexpr std::pair<IntegrationMethod, const char*> kMethodNames[] = {
+    {IntegrationMethod::kAuto, "auto"},
+    {IntegrationMethod::kAdams, "adams"},
+    {IntegrationMethod::kBdf, "bdf"}};
+}  // namespace
+
+const char* IntegrationMethodName(IntegrationMethod method) {
+  for (const auto& [m, name] : kMethodNames)
+    if (m == method) return name;
+  return "auto";
+}
+
+IntegrationMethod IntegrationMethodNamed(const std::string& name) {
+  for (const auto& [m, known] : kMethodNames)
+    if (name == known) return m;
+  throw InputError("IntegratorOptions::method must be auto, adams or bdf, got '" + name + "'");
+}
+
 void StepInterpolant::Evaluate(double t, int k, double* out) const {
   if (sampler_->At(t, k) < 0)
     throw NoSolutionError(

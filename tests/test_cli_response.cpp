@@ -53,6 +53,33 @@ TEST(CliResponse, SummaryJsonAndStats) {
     EXPECT_NE(json.out.find(key), std::string::npos) << key;
 }
 
+// --method chooses CVODE's method (auto by default: Adams-Moulton for the 747, stiffness ratio
+// 522.7 over 600 s); the JSON says which ran and the ratio auto chose by (0 when not computed).
+// Both methods meet rtol 1e-8, so theta agrees to the summary's digits' worth: within 1e-6 rad
+// (3.5e-7 and 3.2e-6 of the excursion, 1.4e-3 rad, against a 1e-12 reference:
+// test_integrator_method.cpp).
+TEST(CliResponse, MethodChoosesAdamsOrBdfAndTheJsonSaysWhich) {
+  const std::string args =
+      "step " + Data("b747-cruise.yaml") + " --input elevator --amplitude 1 --duration 600 --json";
+  double theta[2];
+  int i = 0;
+  for (const char* method : {"auto", "bdf"}) {
+    const CliResult r = RunCli(args + " --method " + method);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const char* ran = i == 0 ? "\"method\": \"adams\"" : "\"method\": \"bdf\"";
+    EXPECT_NE(r.out.find(ran), std::string::npos) << r.out;
+    const std::string ratio = i == 0 ? "\"stiffness_ratio\": 522.7" : "\"stiffness_ratio\": 0";
+    EXPECT_NE(r.out.find(ratio), std::string::npos) << r.out;
+    const std::size_t at = r.out.find("\"theta\": ", r.out.find("\"final\""));
+    ASSERT_NE(at, std::string::npos) << r.out;
+    theta[i++] = std::stod(r.out.substr(at + 9));
+  }
+  EXPECT_NEAR(theta[0], theta[1], 1e-6);
+  const CliResult bad = RunCli(args + " --method rk4");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("--method: rk4 not in {auto,adams,bdf}"), std::string::npos) << bad.err;
+}
+
 // A tolerance CVODE cannot meet (it failed with CV_TOO_MUCH_ACC, exit 2) is now refused as
 // input; the integrator's own failures are tested in test_integrator.cpp.
 TEST(CliResponse, ToleranceBelowRoundingIsRefusedAsInput) {

@@ -10,6 +10,7 @@
 
 #include "fixtures.hpp"
 #include "flightsim/aircraft_file.hpp"
+#include "flightsim/errors.hpp"
 #include "flightsim/inputs.hpp"
 #include "flightsim/integrator.hpp"
 #include "flightsim/simulation.hpp"
@@ -68,6 +69,19 @@ TEST(IntegratorMethod, AnExplicitMethodIsTaken) {
                                         Eigen::Vector2d(1, 1), {0.0, 1.0, 10.0, {}}, bdf);
   EXPECT_EQ(r.stats.method, IntegrationMethod::kBdf);
   EXPECT_EQ(r.stats.stiffness_ratio, 0.0);  // not computed
+}
+
+TEST(IntegratorMethod, NamesAreTheCommandLinesAndPythonsWords) {
+  for (IntegrationMethod m :
+       {IntegrationMethod::kAuto, IntegrationMethod::kAdams, IntegrationMethod::kBdf})
+    EXPECT_EQ(IntegrationMethodNamed(IntegrationMethodName(m)), m);
+  EXPECT_STREQ(IntegrationMethodName(IntegrationMethod::kAdams), "adams");
+  try {
+    IntegrationMethodNamed("Adams");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "IntegratorOptions::method must be auto, adams or bdf, got 'Adams'");
+  }
 }
 
 // Largest |x - x_ref| over the 6001 samples of the 600 s 747 elevator step, over the state's

@@ -43,6 +43,7 @@ constexpr Word kVocabulary[] = {
     {"IntegrationSpan::rate", "--rate"},
     {"IntegratorOptions::rtol", "--rtol"},
     {"IntegratorOptions::atol", "--atol"},
+    {"IntegratorOptions::method", "--method"},
     {"InputHistory::AddWind", "--wind"},
     {"SimulateLinear:", "--linear, --compare:"},
     {"StepInput(start)", "--start"},

@@ -182,6 +182,8 @@ void WriteStatsJson(JsonWriter& json, const IntegratorStats& s) {
       .Field("restarts", s.restarts)
       .Field("last_step", s.last_step)
       .Field("last_order", s.last_order)
+      .Field("method", std::string(IntegrationMethodName(s.method)))
+      .Field("stiffness_ratio", s.stiffness_ratio)
       .EndObject();
 }
 
@@ -518,6 +520,10 @@ void AddResponseOptions(CLI::App* cmd, ResponseOptions& o) {
                   "constant or period, 10 to 1000 Hz)");
   cmd->add_option("--rtol", o.rtol, "CVODE relative tolerance (default 1e-8)");
   cmd->add_option("--atol", o.atol, "CVODE absolute tolerance, every state (default 1e-8)");
+  cmd->add_option("--method", o.method,
+                  "CVODE's method: auto (the default: Adams-Moulton, or BDF where the Jacobian at "
+                  "the start is stiff), adams or bdf")
+      ->check(CLI::IsMember({"auto", "adams", "bdf"}));
   cmd->add_option("--wind", o.wind, "Constant wind X,Y,Z, m/s, earth axes (z down)")
       ->delimiter(',')
       ->expected(3);
@@ -571,6 +577,7 @@ void RunResponse(const ResponseOptions& o, const ResponseInput& input, double de
   request.options.rate = o.rate ? *o.rate : sampling->rate;
   request.options.integrator.rtol = o.rtol;
   request.options.integrator.atol = o.atol;
+  request.options.integrator.method = IntegrationMethodNamed(o.method);
   // The summary and the JSON report the extremes from the dense output.
   request.options.extremes = o.common.json || (o.csv.empty() && !plot_stdout);
   request.nonlinear = !o.linear;

@@ -23,7 +23,8 @@ struct ResponseOptions {
   std::optional<double> duration;  // s
   std::optional<double> rate;      // Hz; none: from the fastest mode (RateForFastestMode)
   double rtol = 1e-8, atol = 1e-8;
-  std::vector<double> wind;  // earth axes, m/s
+  std::string method = "auto";  // IntegrationMethodNamed
+  std::vector<double> wind;     // earth axes, m/s
   std::string csv, plot;
   bool stats = false;
   bool linear = false;             // the linearized model instead of the nonlinear one

@@ -25,6 +25,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -67,6 +68,11 @@ enum class IntegrationMethod {
 // docs/performance.md); a fast actuator beside a slow spiral, or a stiff test
 // system (tests/test_integrator_method.cpp), is past 1000.
 inline constexpr double kStiffnessRatio = 1e3;
+
+// The methods' names, "auto", "adams", "bdf" (the command line's --method, Python's method=).
+const char* IntegrationMethodName(IntegrationMethod method);
+// The method of a name above; InputError naming IntegratorOptions::method otherwise.
+IntegrationMethod IntegrationMethodNamed(const std::string& name);
 
 struct IntegratorOptions {
   double rtol = 1e-8;  // relative tolerance, [kMinRelativeTolerance, kMaxRelativeTolerance]

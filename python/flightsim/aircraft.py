@@ -269,7 +269,8 @@ class OperatingPoint:
         grid: the CSV's lin_* columns); ``rate`` (Hz; default: 20 samples in the
         shortest time constant or period of the linearization, 10 to 1000 Hz, as the command
         line), ``rtol``, ``atol`` (CVODE,
-        default 1e-8), ``wind`` (a constant wind x, y, z in m/s, earth axes), ``outputs``
+        default 1e-8), ``method`` (CVODE's: "auto", the default, Adams-Moulton or BDF from the
+        stiffness of the Jacobian at the start; "adams"; "bdf"), ``wind`` (a constant wind x, y, z in m/s, earth axes), ``outputs``
         (True: the output-signal columns nz and nz_sensor in g, gamma in rad, ay in m/s^2 of
         each run, as ``--outputs``; at a trim only) with ``sensor_x`` (nz_sensor's position, m
         ahead of the centre of mass, as ``--sensor-x``; default 0). The frame's
@@ -303,11 +304,11 @@ class OperatingPoint:
         return self._respond("history", duration, **history_inputs(inputs), **options)
 
     def _respond(self, shape, duration, model=None, rate=None, rtol=1e-8, atol=1e-8,
-                 wind=None, outputs=False, sensor_x=None, **inputs):
+                 method="auto", wind=None, outputs=False, sensor_x=None, **inputs):
         if model is None:
             model = "nonlinear" if self.trimmed else "linear"
         if sensor_x is not None and not outputs:
             raise InputError("sensor_x: places the nz_sensor column of outputs=True; give "
                              "outputs=True")
-        return respond(self, model, shape, duration, rate, rtol, atol, wind, bool(outputs),
-                       0.0 if sensor_x is None else float(sensor_x), **inputs)
+        return respond(self, model, shape, duration, rate, rtol, atol, method, wind,
+                       bool(outputs), 0.0 if sensor_x is None else float(sensor_x), **inputs)

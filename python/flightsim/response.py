@@ -48,7 +48,7 @@ def _history_csv(inputs):
     return out.getvalue()
 
 
-def respond(point, model, shape, duration, rate, rtol, atol, wind, outputs, sensor_x,
+def respond(point, model, shape, duration, rate, rtol, atol, method, wind, outputs, sensor_x,
             **inputs):
     """Runs a response of the compiled operating point ``point.native`` and returns it as a
     DataFrame (raises NoSolutionError with the frame as ``.response`` where a run stops)."""
@@ -58,7 +58,7 @@ def respond(point, model, shape, duration, rate, rtol, atol, wind, outputs, sens
     native = _flightsim.respond(
         point._native, shape, duration=None if duration is None else float(duration),
         rate=None if rate is None else float(rate), rtol=float(rtol), atol=float(atol),
-        wind=None if wind is None else [float(w) for w in wind], nonlinear=nonlinear,
+        method=str(method), wind=None if wind is None else [float(w) for w in wind], nonlinear=nonlinear,
         linear=linear, outputs=outputs, sensor_x=sensor_x, **inputs)
     frame = pd.DataFrame(native["columns"])
     frame.attrs.update(model=model, stats=native["stats"], start=native["start"])

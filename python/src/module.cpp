@@ -350,7 +350,9 @@ void AddOutputColumns(const std::vector<ResponseOutputVector>& outputs, const st
 py::dict StatsDict(const IntegratorStats& s) {
   return py::dict("steps"_a = s.steps, "rhs_evaluations"_a = s.rhs_evaluations,
                   "jacobian_evaluations"_a = s.jacobian_evaluations,
-                  "error_test_failures"_a = s.error_test_failures, "restarts"_a = s.restarts);
+                  "error_test_failures"_a = s.error_test_failures, "restarts"_a = s.restarts,
+                  "method"_a = IntegrationMethodName(s.method),
+                  "stiffness_ratio"_a = s.stiffness_ratio);
 }
 
 py::object Stop(const std::optional<SimulationResult>& r) {
@@ -665,7 +667,7 @@ PYBIND11_MODULE(_flightsim, m) {
       [](const OperatingPoint& p, const std::string& shape, const std::string& input,
          double amplitude, double width, double start, const std::string& history,
          const std::string& history_path, const std::string& source, std::optional<double> duration,
-         std::optional<double> rate, double rtol, double atol,
+         std::optional<double> rate, double rtol, double atol, const std::string& method,
          std::optional<std::array<double, 3>> wind, bool nonlinear, bool linear, bool outputs,
          double sensor_x) {
         const Response response = WithoutGil([&] {
@@ -683,6 +685,7 @@ PYBIND11_MODULE(_flightsim, m) {
           a.options.rate = rate ? *rate : ResponseRateAt(*p.aircraft, p.point).rate;
           a.options.integrator.rtol = rtol;
           a.options.integrator.atol = atol;
+          a.options.integrator.method = IntegrationMethodNamed(method);
           if (wind) a.wind = Eigen::Vector3d((*wind)[0], (*wind)[1], (*wind)[2]);
           a.nonlinear = nonlinear;
           a.linear = linear;
@@ -694,8 +697,9 @@ PYBIND11_MODULE(_flightsim, m) {
       },
       "point"_a, "shape"_a, "input"_a = "", "amplitude"_a = 0.0, "width"_a = 0.0, "start"_a = 0.0,
       "history"_a = "", "history_path"_a = "", "source"_a = "inputs", "duration"_a = py::none(),
-      "rate"_a = py::none(), "rtol"_a = 1e-8, "atol"_a = 1e-8, "wind"_a = py::none(),
-      "nonlinear"_a = true, "linear"_a = false, "outputs"_a = false, "sensor_x"_a = 0.0);
+      "rate"_a = py::none(), "rtol"_a = 1e-8, "atol"_a = 1e-8, "method"_a = "auto",
+      "wind"_a = py::none(), "nonlinear"_a = true, "linear"_a = false, "outputs"_a = false,
+      "sensor_x"_a = 0.0);
   // For bench/python_overhead.py: the seconds `repeat` calls of TrimAircraft ("trim") or of
   // Analyse at its trim ("modes") take inside C++, the baseline of the Python call overhead:
   // (wall clock, this thread's CPU time), the second not counting the time other processes

@@ -150,6 +150,19 @@ def test_a_run_that_leaves_the_model_raises_with_the_command_lines_message():
     assert caught.value.response["t"].iloc[-1] == pytest.approx(6.793, abs=5e-4)
 
 
+def test_the_method_is_the_command_lines():
+    """method= runs what --method runs: the same CSV, and the stats name the method."""
+    op = flightsim.load(DATA / "b747-cruise.yaml").trim()
+    for method, ran in (("auto", "adams"), ("bdf", "bdf"), ("adams", "adams")):
+        frame = op.step("elevator", math.radians(1), duration=20, method=method)
+        header, rows = cli_csv("step", DATA / "b747-cruise.yaml", "--input", "elevator",
+                               "--amplitude", "1", "--duration", "20", "--method", method)
+        assert_frame_is_csv(frame, header, rows)
+        stats = frame.attrs["stats"]["nonlinear"]
+        assert stats["method"] == ran
+        assert (stats["stiffness_ratio"] > 0) == (method == "auto")
+
+
 @pytest.mark.parametrize("call,message", [
     (lambda op: op.step("flaps", 0.01), "input: unknown control 'flaps'"),
     (lambda op: op.step("elevator", 0.01, model="both"), "model: must be 'nonlinear'"),
@@ -158,6 +171,8 @@ def test_a_run_that_leaves_the_model_raises_with_the_command_lines_message():
     (lambda op: op.step("elevator", float("nan")), "amplitude: must be finite"),
     (lambda op: op.step("elevator", 1.0), "elevator: trim"),  # past the control limit
     (lambda op: op.simulate({"t": [0, 2, 1], "elevator": [0, 0, 0]}), "inputs:4"),
+    (lambda op: op.step("elevator", 0.01, method="rk4"),
+     "IntegratorOptions::method must be auto, adams or bdf, got 'rk4'"),
 ])
 def test_bad_arguments_are_input_errors(call, message):
     op = flightsim.load(DATA / "b747-cruise.yaml").trim()
