@@ -39,8 +39,7 @@ int StepSampler::At(double t, int k) {
     if (k == 0) return flag;  // CVODE's own sum at t
   }
   if (!captured_) return CVodeGetDky(mem_, t, k, polynomial_.vector());
-  polynomial_.Evaluate(t, k);
-  return CV_SUCCESS;
+  return polynomial_.Evaluate(t, k) ? CV_SUCCESS : CV_BAD_T;
 }
 
 const double* StepSampler::values() const { return polynomial_.values(); }

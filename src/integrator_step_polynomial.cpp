@@ -3,6 +3,8 @@
 // combination remembers its operands before summing them with the operation it replaces.
 #include "integrator_step_polynomial.hpp"
 
+#include <cmath>
+#include <limits>
 #include <new>
 
 namespace flightsim::detail {
@@ -103,16 +105,20 @@ bool StepPolynomial::Capture(double t, double tn, double h) {
   return true;
 }
 
-void StepPolynomial::Evaluate(double t, int k) {
+bool StepPolynomial::Evaluate(double t, int k) {
+  // CVodeGetDky's range, [tn - h, tn] and 100 roundings of |tn| + |h| either side.
+  const double fuzz = 100 * std::numeric_limits<double>::epsilon() * (std::abs(tn_) + std::abs(h_));
+  if ((t - (tn_ - h_ - fuzz)) * (t - (tn_ + fuzz)) > 0) return false;
   Content& content = ContentOf(vector_);
   double c[kMaxTerms];
   Coefficients((t - tn_) / h_, content.terms, k, c);
   // zn[q], ..., zn[k]: the first terms - k of the remembered vectors.
   content.sum(content.terms - k, c, content.x, vector_);
-  if (k == 0) return;
+  if (k == 0) return true;
   // CVODE's h^-1 (SUNRpowerI: 1 / (1 h)) and N_VScale through the vector's operation.
   const double r = 1.0 / (1.0 * h_);
   vector_->ops->nvscale(r, vector_, vector_);
+  return true;
 }
 
 }  // namespace flightsim::detail

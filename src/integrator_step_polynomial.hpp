@@ -36,8 +36,9 @@ class StepPolynomial {
   // Evaluate gives the polynomial at the step's other times.
   bool Capture(double t, double tn, double h);
   // The polynomial (k = 0) or its derivative (k = 1) at t into vector()'s values, as
-  // CVodeGetDky(t, k) would (after a Capture that returned true).
-  void Evaluate(double t, int k);
+  // CVodeGetDky(t, k) would (after a Capture that returned true); false, as CVodeGetDky's
+  // CV_BAD_T, where t is outside the step.
+  bool Evaluate(double t, int k);
 
  private:
   N_Vector vector_ = nullptr;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <stdexcept>
+#include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "falling_ode.hpp"
@@ -140,6 +141,27 @@ TEST(Integrator, OutputsAreCvodesInterpolantBitForBit) {
         run(Falling{}, Eigen::Vector2d(100.0, 0.0), {0.0, 10.0, kRate, {}}, method);
     EXPECT_EQ(falling.stop_event, 0);
   }
+}
+
+// The step hook's interpolant is valid inside its step only: a time past it is refused, not
+// extrapolated, whether or not the step's polynomial was already read.
+TEST(Integrator, TheStepInterpolantRefusesATimeOutsideItsStep) {
+  int refused = 0, steps = 0;
+  Integrate(Falling{}, Eigen::Vector2d(100.0, 0.0), {0.0, 2.0, 10.0, {}}, {},
+            [&](const StepInterpolant& s) {
+              double x[2];
+              if (steps++ % 2 == 0) s.Evaluate(0.5 * (s.t_start() + s.t_end()), 0, x);
+              const double past = s.t_end() + (s.t_end() - s.t_start());
+              try {
+                s.Evaluate(past, 1, x);
+              } catch (const NoSolutionError& e) {
+                ++refused;
+                EXPECT_NE(std::string(e.what()).find("StepInterpolant::Evaluate"),
+                          std::string::npos);
+              }
+            });
+  EXPECT_EQ(refused, steps);
+  EXPECT_GT(steps, 2);
 }
 
 struct Throwing {

@@ -89,7 +89,7 @@ TEST(StepPolynomial, EqualsCvodeGetDkyBitForBit) {
         const double at = tn - f * h;
         for (int k : {0, 1}) {
           ASSERT_EQ(CVodeGetDky(cv.mem, at, k, reference), CV_SUCCESS);
-          polynomial.Evaluate(at, k);
+          ASSERT_TRUE(polynomial.Evaluate(at, k));
           ExpectSameBits(reference, polynomial.values(), at, k);
         }
       }
@@ -103,7 +103,7 @@ TEST(StepPolynomial, EqualsCvodeGetDkyBitForBit) {
 
 // At the step's end every h gives the same sum: no capture there, so the integrator asks CVODE
 // for each output instead of trusting an unchecked step size; a wrong step size is caught by
-// the coefficients.
+// the coefficients; a time outside the step is refused as CVODE refuses it.
 TEST(StepPolynomial, RefusesACaptureItCannotCheck) {
   BareCvode cv(CV_ADAMS);
   StepPolynomial polynomial(cv.x, 3);
@@ -114,6 +114,11 @@ TEST(StepPolynomial, RefusesACaptureItCannotCheck) {
   ASSERT_EQ(CVodeGetDky(cv.mem, tn - 0.5 * h, 0, polynomial.vector()), CV_SUCCESS);
   EXPECT_FALSE(polynomial.Capture(tn - 0.5 * h, tn, 1.5 * h));
   EXPECT_TRUE(polynomial.Capture(tn - 0.5 * h, tn, h));
+  // Outside the step, as CVodeGetDky (CV_BAD_T), nothing is extrapolated.
+  EXPECT_EQ(CVodeGetDky(cv.mem, tn + 0.01 * h, 0, polynomial.vector()), CV_BAD_T);
+  EXPECT_FALSE(polynomial.Evaluate(tn + 0.01 * h, 0));
+  EXPECT_FALSE(polynomial.Evaluate(tn - 1.01 * h, 1));
+  EXPECT_TRUE(polynomial.Evaluate(tn - h, 1));
 }
 
 }  // namespace
