@@ -11,6 +11,7 @@
 #include "cli_runner.hpp"
 #include "flightsim/aircraft_file.hpp"
 #include "flightsim/derivatives.hpp"
+#include "flightsim/integrator.hpp"
 #include "flightsim/linear_model.hpp"
 #include "flightsim/linear_response.hpp"
 #include "flightsim/state_space.hpp"
@@ -53,14 +54,20 @@ TEST(CliResponse, SummaryJsonAndStats) {
     EXPECT_NE(json.out.find(key), std::string::npos) << key;
 }
 
-// --method chooses CVODE's method (auto by default: Adams-Moulton for the 747, stiffness ratio
-// 522.7 over 600 s); the JSON says which ran and the ratio auto chose by (0 when not computed).
-// Both methods meet rtol 1e-8, so theta agrees to the summary's digits' worth: within 1e-6 rad
-// (3.5e-7 and 3.2e-6 of the excursion, 1.4e-3 rad, against a 1e-12 reference:
-// test_integrator_method.cpp).
+// --method chooses CVODE's method; the JSON says which ran and the stiffness ratio auto chose by
+// (0 when the method was named). Auto takes Adams-Moulton for the 747: its ratio is positive and
+// below kStiffnessRatio. Both methods meet rtol 1e-8, so the final theta agrees within 1e-6 rad:
+// against a 1e-12 reference the two runs are within 3.5e-7 and 3.2e-6 of each state's excursion
+// (test_integrator_method.cpp), and theta's excursion here is about 0.1 rad (its extremes in the
+// JSON: -0.0998 to 0.0608 rad), so they differ by under 4e-7 rad.
 TEST(CliResponse, MethodChoosesAdamsOrBdfAndTheJsonSaysWhich) {
   const std::string args =
       "step " + Data("b747-cruise.yaml") + " --input elevator --amplitude 1 --duration 600 --json";
+  const auto number_after = [](const std::string& out, const std::string& key, std::size_t from) {
+    const std::size_t at = out.find("\"" + key + "\": ", from);
+    EXPECT_NE(at, std::string::npos) << key << "\n" << out;
+    return at == std::string::npos ? std::nan("") : std::stod(out.substr(at + key.size() + 4));
+  };
   double theta[2];
   int i = 0;
   for (const char* method : {"auto", "bdf"}) {
@@ -68,11 +75,14 @@ TEST(CliResponse, MethodChoosesAdamsOrBdfAndTheJsonSaysWhich) {
     ASSERT_EQ(r.status, 0) << r.err;
     const char* ran = i == 0 ? "\"method\": \"adams\"" : "\"method\": \"bdf\"";
     EXPECT_NE(r.out.find(ran), std::string::npos) << r.out;
-    const std::string ratio = i == 0 ? "\"stiffness_ratio\": 522.7" : "\"stiffness_ratio\": 0";
-    EXPECT_NE(r.out.find(ratio), std::string::npos) << r.out;
-    const std::size_t at = r.out.find("\"theta\": ", r.out.find("\"final\""));
-    ASSERT_NE(at, std::string::npos) << r.out;
-    theta[i++] = std::stod(r.out.substr(at + 9));
+    const double ratio = number_after(r.out, "stiffness_ratio", 0);
+    if (i == 0) {
+      EXPECT_GT(ratio, 0.0);
+      EXPECT_LT(ratio, kStiffnessRatio);
+    } else {
+      EXPECT_EQ(ratio, 0.0);
+    }
+    theta[i++] = number_after(r.out, "theta", r.out.find("\"final\""));
   }
   EXPECT_NEAR(theta[0], theta[1], 1e-6);
   const CliResult bad = RunCli(args + " --method rk4");

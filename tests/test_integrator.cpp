@@ -95,8 +95,8 @@ TEST(Integrator, EventStopsTheRunAtTheRoot) {
 // the same time, to the last bit: with many outputs a step (rtol 1e-6, 50 Hz), by Adams and by
 // BDF, across a breakpoint and up to an event's root. (That the step's polynomial is CVODE's
 // CVodeGetDky to the last bit is test_integrator_step_polynomial.cpp.)
-void ExpectOutputsAreTheInterpolant(const IntegrationResult& r,
-                                    const std::vector<std::pair<double, Eigen::VectorXd>>& ref) {
+void ExpectOutputsAreTheirStepsInterpolant(
+    const IntegrationResult& r, const std::vector<std::pair<double, Eigen::VectorXd>>& ref) {
   std::size_t checked = 0;
   for (std::size_t k = 1; k < r.trajectory.t.size(); ++k) {
     for (const auto& [t, x] : ref) {
@@ -111,7 +111,7 @@ void ExpectOutputsAreTheInterpolant(const IntegrationResult& r,
   EXPECT_GT(ref.size(), 2 * static_cast<std::size_t>(r.stats.steps));
 }
 
-TEST(Integrator, OutputsAreCvodesInterpolantBitForBit) {
+TEST(Integrator, EveryOutputIsTheInterpolantOfItsStep) {
   constexpr double kRate = 50.0;
   const auto run = [&](const auto& ode, const Eigen::VectorXd& x0, const IntegrationSpan& span,
                        IntegrationMethod method) {
@@ -129,7 +129,7 @@ TEST(Integrator, OutputsAreCvodesInterpolantBitForBit) {
         ref.emplace_back(t, x);
       }
     });
-    ExpectOutputsAreTheInterpolant(r, ref);
+    ExpectOutputsAreTheirStepsInterpolant(r, ref);
     return r;
   };
   for (IntegrationMethod method : {IntegrationMethod::kAdams, IntegrationMethod::kBdf}) {
