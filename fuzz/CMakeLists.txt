@@ -15,6 +15,7 @@ set(FUZZ_LOADER_SOURCES
   ${PROJECT_SOURCE_DIR}/src/aircraft_schema.cpp ${PROJECT_SOURCE_DIR}/src/aircraft_tree.cpp
   ${PROJECT_SOURCE_DIR}/src/aircraft_read.cpp ${PROJECT_SOURCE_DIR}/src/aircraft_resolve.cpp
   ${PROJECT_SOURCE_DIR}/src/aircraft_daveml.cpp ${PROJECT_SOURCE_DIR}/src/daveml.cpp
+  ${PROJECT_SOURCE_DIR}/src/xml_tree.cpp
   ${PROJECT_SOURCE_DIR}/src/daveml_units.cpp ${PROJECT_SOURCE_DIR}/src/daveml_check.cpp
   ${PROJECT_SOURCE_DIR}/src/aircraft_tables.cpp)
 set(FUZZ_LOADER_NEEDS
@@ -40,6 +41,7 @@ target_link_options(fuzz_inputs PRIVATE -fsanitize=fuzzer,address,undefined)
 # same instrumentation; Debian's expat (not instrumented, as yaml-cpp above).
 find_package(EXPAT 2.2 REQUIRED)
 add_executable(fuzz_daveml fuzz_daveml.cpp ${PROJECT_SOURCE_DIR}/src/daveml.cpp
+  ${PROJECT_SOURCE_DIR}/src/xml_tree.cpp
   ${PROJECT_SOURCE_DIR}/src/daveml_units.cpp ${PROJECT_SOURCE_DIR}/src/daveml_check.cpp)
 target_include_directories(fuzz_daveml PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(fuzz_daveml PRIVATE EXPAT::EXPAT)

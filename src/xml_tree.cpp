@@ -1,0 +1,94 @@
+// The XML element tree of src/xml_tree.hpp: expat's callbacks build it with line numbers.
+#include "xml_tree.hpp"
+
+#include <expat.h>
+
+#include <charconv>
+#include <cstring>
+
+#include "flightsim/errors.hpp"
+
+namespace flightsim::xml {
+namespace {
+
+std::string LocalName(const char* qualified) {
+  const char* bar = std::strrchr(qualified, '|');
+  return bar ? bar + 1 : qualified;
+}
+
+struct TreeBuilder {
+  XML_Parser parser = nullptr;
+  std::unique_ptr<Element> root;
+  std::vector<Element*> open;
+  bool too_deep = false;
+  int too_deep_line = 0;
+};
+
+void XMLCALL OnStart(void* data, const char* name, const char** attributes) {
+  auto* b = static_cast<TreeBuilder*>(data);
+  if (static_cast<int>(b->open.size()) >= kMaxElementDepth) {
+    b->too_deep = true;
+    b->too_deep_line = static_cast<int>(XML_GetCurrentLineNumber(b->parser));
+    XML_StopParser(b->parser, XML_FALSE);
+    return;
+  }
+  auto e = std::make_unique<Element>();
+  e->name = LocalName(name);
+  e->line = static_cast<int>(XML_GetCurrentLineNumber(b->parser));
+  for (int i = 0; attributes[i] != nullptr; i += 2)
+    e->attributes.emplace_back(LocalName(attributes[i]), attributes[i + 1]);
+  Element* raw = e.get();
+  if (b->open.empty())
+    b->root = std::move(e);
+  else
+    b->open.back()->children.push_back(std::move(e));
+  b->open.push_back(raw);
+}
+
+void XMLCALL OnEnd(void* data, const char*) { static_cast<TreeBuilder*>(data)->open.pop_back(); }
+
+void XMLCALL OnText(void* data, const char* text, int length) {
+  auto* b = static_cast<TreeBuilder*>(data);
+  if (!b->open.empty()) b->open.back()->text.append(text, static_cast<std::size_t>(length));
+}
+
+}  // namespace
+
+std::unique_ptr<Element> ReadTree(std::string_view xml, const std::string& file) {
+  if (xml.size() > kMaxFileBytes)
+    throw InputError(file + ": larger than " + std::to_string(kMaxFileBytes >> 20) + " MiB");
+  TreeBuilder b;
+  std::unique_ptr<XML_ParserStruct, void (*)(XML_Parser)> parser(XML_ParserCreateNS(nullptr, '|'),
+                                                                 XML_ParserFree);
+  if (!parser) throw InputError(file + ": cannot create the XML parser");
+  b.parser = parser.get();
+  XML_SetUserData(b.parser, &b);
+  XML_SetElementHandler(b.parser, OnStart, OnEnd);
+  XML_SetCharacterDataHandler(b.parser, OnText);
+  const XML_Status status = XML_Parse(b.parser, xml.data(), static_cast<int>(xml.size()), 1);
+  if (b.too_deep)
+    throw InputError(file + ":" + std::to_string(b.too_deep_line) +
+                     ": elements nested deeper than " + std::to_string(kMaxElementDepth));
+  if (status != XML_STATUS_OK)
+    throw InputError(file + ":" + std::to_string(XML_GetCurrentLineNumber(b.parser)) +
+                     ": not well-formed XML: " + XML_ErrorString(XML_GetErrorCode(b.parser)));
+  if (!b.root) throw InputError(file + ": no XML element");
+  return std::move(b.root);
+}
+
+std::string Trim(std::string_view s) {
+  const std::size_t first = s.find_first_not_of(" \t\r\n");
+  if (first == std::string_view::npos) return {};
+  const std::size_t last = s.find_last_not_of(" \t\r\n");
+  return std::string(s.substr(first, last - first + 1));
+}
+
+std::optional<double> ParseNumber(std::string_view token) {
+  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  if (token.empty() || ec != std::errc() || end != token.data() + token.size()) return std::nullopt;
+  return value;
+}
+
+}  // namespace flightsim::xml
