@@ -12,6 +12,9 @@ option(FLIGHTSIM_BUILD_TESTS "Build the test suite" ON)
 option(FLIGHTSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(FLIGHTSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FLIGHTSIM_FUZZ "Build the libFuzzer target (needs clang)" OFF)
+# Precompiled headers for the targets whose translation units share heavy headers (Eigen, CLI11,
+# fmt, GoogleTest, the facade): parsed once a target instead of once a file.
+option(FLIGHTSIM_PRECOMPILED_HEADERS "Precompile the headers every file of a target includes" ON)
 # Executables link the heavy dependencies' static archives (cmake/StaticDependencies.cmake):
 # a short process no longer spends most of its time in the dynamic loader.
 if(FLIGHTSIM_SANITIZE OR FLIGHTSIM_FUZZ)
@@ -60,6 +63,10 @@ if(FLIGHTSIM_SANITIZE)
   target_link_options(flightsim INTERFACE -fsanitize=address,undefined)
 endif()
 set_target_properties(flightsim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(FLIGHTSIM_PRECOMPILED_HEADERS)
+  target_precompile_headers(flightsim PRIVATE <Eigen/Core> <Eigen/LU> <algorithm> <cmath>
+                            <optional> <string> <vector>)
+endif()
 
 add_subdirectory(apps/flightsim)
 
@@ -84,6 +91,9 @@ install(TARGETS flightsim EXPORT flightsimTargets
 install(DIRECTORY include/flightsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT flightsimTargets NAMESPACE flightsim::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flightsim)
+# The same package from the build tree (flightsimConfig.cmake below sits beside it): the Python
+# module's build links this build's library instead of compiling src/ a second time.
+export(EXPORT flightsimTargets NAMESPACE flightsim:: FILE ${PROJECT_BINARY_DIR}/flightsimTargets.cmake)
 configure_package_config_file(cmake/flightsimConfig.cmake.in
   ${PROJECT_BINARY_DIR}/flightsimConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flightsim)

@@ -1,17 +1,22 @@
 # The Python extension flightsim._flightsim, built by scikit-build-core (pyproject.toml).
 #
-# It links the library built from the same sources as the command line: the repository root is
-# added as a subdirectory (EXCLUDE_FROM_ALL, tests and benchmarks off), so only the `flightsim`
-# library target and this module are compiled, with the same flags, and a change under src/ or
-# include/ rebuilds the module incrementally in the persistent build directory that
-# scripts/setup.sh gives. (The alternative, find_package(flightsim) of an installed copy, would
-# need an install step before every module build and could link a stale library.)
+# It links the flightsim library of a build of the repository: scripts/setup.sh passes
+# FLIGHTSIM_LIBRARY_DIR, the build directory that has just built the library and the command line
+# (its build-tree package, flightsimConfig.cmake), so src/ is compiled once for both and a change
+# under src/ relinks the module. Without it (`pip install ./python` on its own) the repository
+# root is added as a subdirectory (EXCLUDE_FROM_ALL, tests and benchmarks off) and only the
+# library target and this module are compiled, with the same flags.
 cmake_minimum_required(VERSION 3.20)
 project(flightsim_python LANGUAGES CXX)
 
-set(FLIGHTSIM_BUILD_TESTS OFF)
-set(FLIGHTSIM_BUILD_BENCH OFF)
-add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/.. flightsim EXCLUDE_FROM_ALL)
+set(FLIGHTSIM_LIBRARY_DIR "" CACHE PATH "A flightsim build directory whose library to link")
+if(FLIGHTSIM_LIBRARY_DIR)
+  find_package(flightsim CONFIG REQUIRED PATHS ${FLIGHTSIM_LIBRARY_DIR} NO_DEFAULT_PATH)
+else()
+  set(FLIGHTSIM_BUILD_TESTS OFF)
+  set(FLIGHTSIM_BUILD_BENCH OFF)
+  add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/.. flightsim EXCLUDE_FROM_ALL)
+endif()
 
 # pybind11 from Debian (pybind11-dev), on the interpreter scikit-build-core runs.
 set(PYBIND11_FINDPYTHON ON)

@@ -23,7 +23,7 @@ daveml_seconds=$((seconds / 3))
 aircraft_seconds=$(((seconds - daveml_seconds + 1) / 2))
 inputs_seconds=$((seconds - daveml_seconds - aircraft_seconds))
 build_dir=${FLIGHTSIM_FUZZ_BUILD_DIR:-build-fuzz}
-FLIGHTSIM_EXTRA_PACKAGES="clang libclang-rt-14-dev libomp-14-dev" FLIGHTSIM_BUILD_DIR=$build_dir \
+FLIGHTSIM_EXTRA_PACKAGES="clang libclang-rt-14-dev libomp-14-dev" FLIGHTSIM_BUILD_DIR=$build_dir FLIGHTSIM_PYTHON=0 \
   FLIGHTSIM_CMAKE_ARGS="-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFLIGHTSIM_FUZZ=ON -DFLIGHTSIM_BUILD_TESTS=OFF -DFLIGHTSIM_BUILD_BENCH=OFF" \
   FLIGHTSIM_BUILD_TARGET=fuzz_aircraft_file bash scripts/setup.sh
 cmake --build "$build_dir" -j "$(nproc)" --target fuzz_inputs fuzz_daveml

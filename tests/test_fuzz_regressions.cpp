@@ -3,7 +3,6 @@
 // the file) promptly, never loop, crash or throw anything else.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <filesystem>
 #include <string>
 
@@ -29,15 +28,11 @@ TEST(FuzzRegressions, EveryFindingIsAnInputError) {
   for (const auto& entry : std::filesystem::directory_iterator(kDir)) {
     SCOPED_TRACE(entry.path().string());
     ++files;
-    const auto start = std::chrono::steady_clock::now();
+    // The loops found took minutes and gigabytes; one that came back would hit the test's
+    // ctest timeout rather than a clock here (no test depends on the machine's speed).
     const std::string message = MessageFor(entry.path().filename().string());
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_EQ(message.rfind(entry.path().string() + ":", 0), 0u) << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-    // The loops found took minutes and gigabytes; a correct answer takes milliseconds (10 s
-    // leaves room for a sanitizer build on a loaded machine).
-    EXPECT_LT(seconds, 10.0);
   }
   EXPECT_GE(files, 4);  // the directory is really read
 }

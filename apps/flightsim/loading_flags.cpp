@@ -59,10 +59,18 @@ Loading LoadingOf(const LoadingOptions& o) {
                      "mass, or a percentage of the mean aerodynamic chord (25% or 25%MAC)");
   };
   if (percent) {
-    if (!IsDecimalNumber(text)) fail();
     // Read as a decimal exponent where it can be, correctly rounded: 21.26% is 0.2126 exactly.
     const bool exponent = text.find_first_of("eE") != std::string::npos;
-    loading.cg_mac = exponent ? std::stod(text) / 100.0 : std::stod(text + "e-2");
+    const Decimal percentage = ReadDecimal(text);
+    if (percentage.fit == DecimalFit::kNotDecimal) fail();
+    const Decimal fraction =
+        exponent ? Decimal{FitOf(percentage.value / 100.0), percentage.value / 100.0}
+                 : ReadDecimal(text + "e-2");
+    if (percentage.fit != DecimalFit::kFits || fraction.fit != DecimalFit::kFits)
+      throw InputError(
+          "--cg: '" + *o.cg + "' " +
+          DecimalFitText(percentage.fit != DecimalFit::kFits ? percentage.fit : fraction.fit));
+    loading.cg_mac = fraction.value;
     return loading;
   }
   std::optional<double> metres;

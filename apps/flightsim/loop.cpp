@@ -19,6 +19,7 @@
 #include "flightsim/analysis_signals.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/loop_simulation.hpp"
+#include "flightsim/number_text.hpp"
 #include "flightsim/output_signals.hpp"
 #include "flightsim/root_locus.hpp"
 #include "linear_block.hpp"
@@ -65,15 +66,13 @@ Measure ParseMeasure(const Options& o) {
     const std::size_t end = std::min(o.measure.find(',', start), o.measure.size());
     const std::string item = o.measure.substr(start, end - start);
     const std::size_t eq = item.find('=');
-    std::size_t used = 0;
-    double gain = 0;
-    try {
-      if (eq != std::string::npos) gain = std::stod(item.substr(eq + 1), &used);
-    } catch (const std::exception&) {
-    }
-    if (eq == std::string::npos || eq == 0 || used == 0 || used != item.size() - eq - 1)
+    const Decimal gain =
+        eq == std::string::npos ? Decimal{} : ReadDecimal(std::string_view(item).substr(eq + 1));
+    if (eq == std::string::npos || eq == 0 || gain.fit == DecimalFit::kNotDecimal)
       throw InputError("--measure: expected SIGNAL=GAIN[,SIGNAL=GAIN...], got '" + item + "'");
-    m.push_back({item.substr(0, eq), gain});
+    if (gain.fit != DecimalFit::kFits)
+      throw InputError("--measure: the gain of '" + item + "' " + DecimalFitText(gain.fit));
+    m.push_back({item.substr(0, eq), gain.value});
     start = end + 1;
   }
   return m;

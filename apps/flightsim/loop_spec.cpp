@@ -106,8 +106,7 @@ void WriteTable(const std::string& aircraft, const std::string& path, const Loop
   std::cout << s;
 }
 
-void WriteJson(const std::string& aircraft, const OperatingPoint& op, const LoopSpec& spec,
-               const SpecAnalysis& a) {
+void WriteJson(const std::string& aircraft, const OperatingPoint& op, const SpecAnalysis& a) {
   JsonWriter json;
   BeginCaseJson(json, aircraft, op.condition, op.trim);
   auto names = [&](const std::string& key, const std::vector<std::string>& v) {
@@ -271,7 +270,7 @@ void RunLoopSpec(const CommonOptions& common, const TrimOptions& trim,
   if (!options.plot.empty())
     throw InputError("--plot: with --spec, only with --nonlinear (the time history)");
   if (common.json)
-    WriteJson(c.aircraft.name, op, spec, a);
+    WriteJson(c.aircraft.name, op, a);
   else
     WriteTable(c.aircraft.name, options.path, spec, a);
 }

@@ -12,8 +12,10 @@
 #include "cli.hpp"
 #include "commands.hpp"
 #include "flightsim/errors.hpp"
+#include "flightsim/number_text.hpp"
 #include "linear_block.hpp"
 #include "modes_report.hpp"
+#include "number_flags.hpp"
 #include "output_file.hpp"
 #include "plot.hpp"
 #include "plot_free_response.hpp"
@@ -63,15 +65,13 @@ Perturbation ParsePerturbations(const std::vector<std::string>& items, const Ref
         throw InputError(
             "--perturb: unknown state '" + name +
             "'; allowed: u (m/s), alpha, theta, beta, phi, psi (deg), q, p, r (deg/s)");
-      double value = 0;
-      try {
-        if (eq == std::string::npos) throw std::invalid_argument("no value");
-        size_t used = 0;
-        value = std::stod(item.substr(eq + 1), &used);
-        if (used != item.size() - eq - 1 || !std::isfinite(value)) throw std::invalid_argument("");
-      } catch (const std::exception&) {
+      const Decimal number =
+          eq == std::string::npos ? Decimal{} : ReadDecimal(std::string_view(item).substr(eq + 1));
+      if (number.fit == DecimalFit::kNotDecimal)
         throw InputError("--perturb: '" + item + "' must be NAME=NUMBER, e.g. alpha=2");
-      }
+      if (number.fit != DecimalFit::kFits)
+        throw InputError("--perturb: the value of '" + item + "' " + DecimalFitText(number.fit));
+      const double value = number.value;
       for (const auto& g : p.given)
         if (g.first == name) throw InputError("--perturb: '" + name + "' given twice");
       const PerturbTarget& t = it->second;
@@ -155,10 +155,10 @@ void AddModesCommand(CLI::App& app) {
                   "q, p, r (deg/s)");
   CLI::Option* duration =
       cmd->add_option("--duration", o->duration, "Free-response duration, s (with --perturb)")
-          ->check(CLI::PositiveNumber);
+          ->check(Positive());
   CLI::Option* rate =
       cmd->add_option("--rate", o->rate, "Free-response output rate, Hz (with --perturb)")
-          ->check(CLI::PositiveNumber);
+          ->check(Positive());
   cmd->add_option("--csv", o->csv, "Write the free response as CSV to FILE ('-': stdout)");
   cmd->add_option("--plot", o->plot,
                   "Draw the free response: FILE.svg, FILE.png or - (terminal); needs --perturb");

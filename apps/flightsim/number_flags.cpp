@@ -85,4 +85,15 @@ void AddChecks(CLI::App& command) {
 
 void RequireDecimalNumbers(CLI::App& app) { AddChecks(app); }
 
+const CLI::Validator& Positive() {
+  static const CLI::Validator positive(
+      [](std::string& value) -> std::string {
+        const Decimal d = ReadDecimal(value);
+        if (d.fit == DecimalFit::kFits && d.value > 0) return {};
+        return "must be > 0, got " + value;
+      },
+      "> 0");
+  return positive;
+}
+
 }  // namespace flightsim::cli

@@ -5,7 +5,8 @@
 
 namespace CLI {
 class App;
-}
+class Validator;
+}  // namespace CLI
 
 namespace flightsim::cli {
 
@@ -14,5 +15,9 @@ namespace flightsim::cli {
 // digits], no leading zero on an integer), or as nan or inf, which the commands' own range
 // checks then refuse with the flag's legal range. Anything else keeps CLI11's own message.
 void RequireDecimalNumbers(CLI::App& app);
+
+// The check of a flag that must be > 0, its message as a person writes it ("must be > 0, got
+// 0"; CLI11's PositiveNumber prints its bound as 309 digits).
+const CLI::Validator& Positive();
 
 }  // namespace flightsim::cli

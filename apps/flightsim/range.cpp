@@ -1,9 +1,9 @@
 #include "range.hpp"
 
 #include <cmath>
-#include <exception>
 
 #include "flightsim/errors.hpp"
+#include "flightsim/number_text.hpp"
 #include "units.hpp"
 
 namespace flightsim::cli {
@@ -14,17 +14,16 @@ std::optional<std::vector<double>> SplitRange(const std::string& text, const std
   while (true) {
     const size_t colon = text.find(':', begin);
     const std::string piece = text.substr(begin, colon - begin);
-    size_t used = 0;
-    try {
-      parts.push_back(std::stod(piece, &used));
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != piece.size()) {
+    const Decimal plain = ReadDecimal(piece);
+    if (plain.fit == DecimalFit::kFits) {
+      parts.push_back(plain.value);
+    } else if (plain.fit != DecimalFit::kNotDecimal) {
+      if (flag.empty()) return std::nullopt;
+      throw InputError("'" + piece + "' in '" + text + "' " + DecimalFitText(plain.fit));
+    } else {
       const std::optional<double> with_unit =
           flag.empty() ? std::nullopt : ValueInFlagUnit(flag, piece);
       if (!with_unit) return std::nullopt;
-      if (used != 0) parts.pop_back();
       parts.push_back(*with_unit);
     }
     if (colon == std::string::npos) return parts;

@@ -17,6 +17,7 @@
 #include "flightsim/linearize.hpp"
 #include "loading_flags.hpp"
 #include "modes_report.hpp"
+#include "number_flags.hpp"
 #include "output_file.hpp"
 #include "plot.hpp"
 #include "plot_charts.hpp"
@@ -360,7 +361,7 @@ void AddSweepCommand(CLI::App& app) {
   cmd->add_option("--plot", o->plot,
                   "Root locus of each mode across the sweep: FILE.svg, FILE.png or - (gnuplot)");
   cmd->add_option("--threads", o->threads, "Worker threads (default and at most: every core)")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   cmd->callback([o, cmd] {
     if ((o->csv == "-") + (o->plot == "-") + o->json > 1)
       throw InputError("--csv -, --plot - and --json all write on stdout: choose one");

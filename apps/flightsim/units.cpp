@@ -133,7 +133,12 @@ std::string UnitList(const Quantity& q) {
 
 std::optional<double> ValueInFlagUnit(std::string_view flag, const std::string& text) {
   const Quantity* q = QuantityOfFlag(flag);
-  if (IsDecimalNumber(text)) return std::stod(text);
+  const auto refuse = [&](DecimalFit fit) {
+    throw InputError("'" + text + "' " + DecimalFitText(fit));
+  };
+  const Decimal plain = ReadDecimal(text);
+  if (plain.fit == DecimalFit::kFits) return plain.value;
+  if (plain.fit != DecimalFit::kNotDecimal) refuse(plain.fit);
   // The longest decimal number the text starts with, and what follows it.
   std::size_t length = text.size();
   while (length > 0 && !IsDecimalNumber(std::string_view(text).substr(0, length))) --length;
@@ -145,8 +150,13 @@ std::optional<double> ValueInFlagUnit(std::string_view flag, const std::string& 
     throw InputError("'" + text + "' has unit '" + suffix + "'; " + std::string(flag) +
                      " takes a plain number");
   for (const Unit& u : q->units)
-    if (u.suffix == suffix)
-      return std::stod(text.substr(0, length)) * u.factor / q->units[0].factor;
+    if (u.suffix == suffix) {
+      const Decimal number = ReadDecimal(std::string_view(text).substr(0, length));
+      if (number.fit != DecimalFit::kFits) refuse(number.fit);
+      const double value = number.value * u.factor / q->units[0].factor;
+      if (FitOf(value) != DecimalFit::kFits) refuse(FitOf(value));
+      return value;
+    }
   throw InputError("'" + text + "' has unit '" + suffix + "'; " + std::string(flag) + " takes " +
                    std::string(q->name) + " in " + UnitList(*q));
 }

@@ -4,7 +4,7 @@
 // `stability_derivatives` at one reference condition), these calls take it; the model kind is
 // decided in one place (src/analysis.cpp) and no caller branches on it.
 //
-//   const Aircraft ac = LoadAircraft("data/b747-cruise.yaml");
+//   const Aircraft ac = LoadAircraft("data/b747-cruise.yaml").aircraft;
 //   TrimRequest request;                       // straight flight at the file's condition
 //   const OperatingPoint op = TrimAt(ac, request);
 //   const ModesAnalysis modes = AnalyzeModes(ac, op, Axes::kStability);

@@ -7,6 +7,7 @@
 #include "flightsim/aircraft_file.hpp"
 #include "flightsim/aircraft_schema.hpp"
 #include "flightsim/analysis.hpp"
+#include "flightsim/analysis_signals.hpp"
 #include "flightsim/cg_sweep.hpp"
 #include "flightsim/condition.hpp"
 #include "flightsim/configuration.hpp"

@@ -131,9 +131,22 @@ def test_a_loop_is_loop_json_and_python_controls_margins(name, control, output, 
     # aileron loop); 1e-8 is 50 times that.
     assert w_gc == pytest.approx(open_loop["gain_crossover"], rel=1e-8)
     assert pm == pytest.approx(open_loop["phase_margin_deg"], rel=1e-8)
+    # python-control finds phase crossovers as roots of its polynomial form of L, so where L(iw)
+    # has a zero (q = s theta: L(0) = 0) it can report one at w ~ 0 on rounding noise: 296 dB on
+    # the Navion's q loop on one machine, none on another. A gain margin past 200 dB (|L| at
+    # 1e-10, rounding of these polynomials) or a crossover beyond 1e6 rad/s is that artefact,
+    # not a crossing of L(iw); the margins are compared only where the crossover is real. Where
+    # flightsim reports no gain margin, L(iw) is also checked, independently of both, not to
+    # cross -180 deg over 1e-6 to 1e6 rad/s.
+    real_crossover = np.isfinite(gm) and gm < 1e10 and w_pc < 1e6
     if open_loop["gain_margin_db"] is None:
-        assert not np.isfinite(gm)
+        assert not real_crossover, (gm, w_pc)
+        band = np.logspace(-6, 6, 200001)
+        phase = np.unwrap(np.angle(theirs(1j * band)))
+        turns = (phase + math.pi) / (2 * math.pi)  # an integer where the phase is -180 deg mod 360
+        assert not np.any(np.diff(np.floor(turns)) != 0), "L(iw) crosses -180 deg"
     else:
+        assert real_crossover
         assert 20 * math.log10(gm) == pytest.approx(open_loop["gain_margin_db"], rel=1e-8)
         assert w_pc == pytest.approx(open_loop["phase_crossover"], rel=1e-8)
     # flightsim's L(s) as a StateSpace is the same function: two realizations of one product,
