@@ -26,6 +26,9 @@ option(FLIGHTSIM_STATIC_DEPS "Link executables against the dependencies' static 
        ${_static_deps_default})
 
 if(FLIGHTSIM_SANITIZE)
+  # -O1 (AddressSanitizer's recommended level) and line tables only (-g1: enough for the reports'
+  # file:line): the sanitizer build is CI's longest stage, and -O2 -g costs it minutes.
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()

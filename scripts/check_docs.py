@@ -37,6 +37,12 @@ Two kinds of checked content, in README.md and every docs/**/*.md:
    without a .venv (scripts/setup.sh not run: the ctest python_tests skips then too) these
    blocks are counted as skipped, not run.
 
+5. Paths: every relative link target (`[text](docs/model.md#axes)`, the anchor dropped) and
+   every code span that names a repository path (`` `src/trim.cpp` ``, `` `include/flightsim/` ``:
+   starting with one of the top folders in PATH_ROOTS, without wildcards or placeholders such as
+   `*`, `...`, `<`, `X.cpp`) must exist, relative to the page for links and to the root for code
+   spans (a link is also tried from the root). A missing one is a failure (--update cannot fix it).
+
 Default (or --check): report each stale block or value as FILE:LINE and exit 1. --update:
 rewrite stale blocks and shown values, exit 1 only if a comparison parts from the notes.
 """
@@ -235,6 +241,34 @@ def within(value: float, notes: float, tol: str) -> bool:
     return abs(value - notes) <= float(tol)
 
 
+# Code spans starting with one of these name a file or folder of the repository.
+PATH_ROOTS = ("apps/", "bench/", "cmake/", "data/", "docs/", "examples/", "fuzz/", "include/",
+              "python/", "scripts/", "src/", "tests/", "tools/", ".ci/")
+LINK = re.compile(r"\]\((?P<target>[^)\s]+)\)")
+CODE_PATH = re.compile(r"`(?P<path>(?:" + "|".join(re.escape(r) for r in PATH_ROOTS) +
+                       r")[^`\s]*)`")
+# A span that is a pattern or a template, not one path: `src/X.cpp`, `tests/test_*.cpp`, `<dir>`.
+PLACEHOLDER = re.compile(r"[*?<>{}$]|\.\.\.|…|(^|/)[A-Z]\.[a-z]+$|(^|/)(X|NAME|FILE|N)(/|\.|_|$)")
+
+
+def missing_paths(text: str, page: pathlib.Path, root: pathlib.Path) -> list:
+    """(offset, path) of every link target and repository path in code that does not exist."""
+    found = []
+    for match in LINK.finditer(text):
+        target = match.group("target").split("#", 1)[0]
+        if not target or re.match(r"^[a-z][a-z0-9+.-]*:", target):  # an anchor, a URL, mailto:
+            continue
+        if not ((page.parent / target).exists() or (root / target).exists()):
+            found.append((match.start(), target))
+    for match in CODE_PATH.finditer(text):
+        path = match.group("path").split(":", 1)[0].rstrip(".,;")
+        if PLACEHOLDER.search(path):
+            continue
+        if not (root / path).exists():
+            found.append((match.start(), path))
+    return found
+
+
 def check_page(path: pathlib.Path, runner: Runner, label: str):
     """Returns (new text, stale findings, failures, skipped Python examples) for one page."""
     text = path.read_text()
@@ -303,6 +337,11 @@ def check_page(path: pathlib.Path, runner: Runner, label: str):
         if source != match.group("body"):
             stale.append(f"{where}: block differs from {match.group('path')}")
         return match.group(0)[: match.start("body") - match.start()] + source + "```"
+
+    # Inside example outputs a path is the program's text, not a reference of the page.
+    prose = BLOCK.sub(lambda m: "\n" * m.group(0).count("\n"), text)
+    for offset, missing in missing_paths(prose, path, runner.root):
+        failures.append(f"{label}:{line_of(offset)}: no such file or folder: {missing}")
 
     text = VERBATIM.sub(verbatim, text)
     text = PYTHON_EXAMPLE.sub(python_example, text)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Proves the docs checker can fail: pages in a temporary directory with a wrong output, a
-stale shown value, a comparison that parts from the notes, unsupported shell syntax and a wrong or
-failing Python example, each
+stale shown value, a comparison that parts from the notes, unsupported shell syntax, a wrong or
+failing Python example and a path that does not exist, each
 reported with its file and line; --update repairs what it can. Usage: test_check_docs.py BINARY"""
 import contextlib
 import io
@@ -83,6 +83,16 @@ class CheckDocsTest(unittest.TestCase):
         status, report = self.run_checker("--check", "--python", sys.executable)
         self.assertEqual(status, 1)
         self.assertIn(f"{self.page}:1: Python example exited 1: ValueError: no", report)
+
+    def test_a_path_that_does_not_exist_fails_and_one_that_does_passes(self):
+        (pathlib.Path(self.dir.name) / "there.md").write_text("x\n")
+        self.page.write_text("See [here](there.md#a), [gone](gone.md), `src/trim.cpp`,\n"
+                             "`src/no_such_file.cpp:12`, `tests/test_*.cpp` and `src/X.cpp`.\n")
+        status, report = self.run_checker("--check")
+        self.assertEqual(status, 1)
+        self.assertIn(f"{self.page}:1: no such file or folder: gone.md", report)
+        self.assertIn(f"{self.page}:2: no such file or folder: src/no_such_file.cpp", report)
+        self.assertEqual(report.count("no such file or folder"), 2, report)
 
 
 if __name__ == "__main__":
