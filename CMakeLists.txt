@@ -12,9 +12,6 @@ option(FLIGHTSIM_BUILD_TESTS "Build the test suite" ON)
 option(FLIGHTSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(FLIGHTSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FLIGHTSIM_FUZZ "Build the libFuzzer target (needs clang)" OFF)
-# Precompiled headers for the targets whose translation units share heavy headers (Eigen, CLI11,
-# fmt, GoogleTest, the facade): parsed once a target instead of once a file.
-option(FLIGHTSIM_PRECOMPILED_HEADERS "Precompile the headers every file of a target includes" ON)
 # Executables link the heavy dependencies' static archives (cmake/StaticDependencies.cmake):
 # a short process no longer spends most of its time in the dynamic loader.
 if(FLIGHTSIM_SANITIZE OR FLIGHTSIM_FUZZ)
@@ -66,10 +63,6 @@ if(FLIGHTSIM_SANITIZE)
   target_link_options(flightsim INTERFACE -fsanitize=address,undefined)
 endif()
 set_target_properties(flightsim PROPERTIES POSITION_INDEPENDENT_CODE ON)
-if(FLIGHTSIM_PRECOMPILED_HEADERS)
-  target_precompile_headers(flightsim PRIVATE <Eigen/Core> <Eigen/LU> <algorithm> <cmath>
-                            <optional> <string> <vector>)
-endif()
 
 add_subdirectory(apps/flightsim)
 

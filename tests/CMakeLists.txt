@@ -8,10 +8,6 @@ add_executable(flightsim_tests ${FLIGHTSIM_TEST_SOURCES})
 target_link_libraries(flightsim_tests PRIVATE flightsim flightsim_cli_io Ceres::ceres GTest::gtest GTest::gtest_main
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 target_compile_options(flightsim_tests PRIVATE ${FLIGHTSIM_WARNINGS})
-if(FLIGHTSIM_PRECOMPILED_HEADERS)
-  target_precompile_headers(flightsim_tests PRIVATE <gtest/gtest.h> <flightsim/analysis.hpp>
-                            <cmath> <string> <vector>)
-endif()
 target_compile_definitions(flightsim_tests PRIVATE
   FLIGHTSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   FLIGHTSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

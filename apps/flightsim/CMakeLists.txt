@@ -28,10 +28,6 @@ target_link_libraries(flightsim_cli PRIVATE flightsim_cli_io flightsim CLI11::CL
   fmt::fmt-header-only Threads::Threads)
 flightsim_link_static_dependencies(flightsim_cli)
 target_compile_options(flightsim_cli PRIVATE ${FLIGHTSIM_WARNINGS})
-if(FLIGHTSIM_PRECOMPILED_HEADERS)
-  target_precompile_headers(flightsim_cli PRIVATE <CLI/CLI.hpp> <fmt/format.h> <iostream>
-                            <flightsim/analysis.hpp>)
-endif()
 # `flightsim --version` prints the project's version (main.cpp only).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/main.cpp PROPERTIES
   COMPILE_DEFINITIONS FLIGHTSIM_VERSION="${PROJECT_VERSION}")
