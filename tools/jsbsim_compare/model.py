@@ -46,15 +46,6 @@ def resolve(aircraft):
     return fleet_dir(), aircraft, path
 
 
-_SCRATCH = []
-
-
-def _scratch():
-    if not _SCRATCH:
-        _SCRATCH.append(tempfile.mkdtemp(prefix="jsbsim_compare_"))
-    return _SCRATCH[0]
-
-
 @contextlib.contextmanager
 def captured_stderr(sink):
     """Redirects file descriptors 1 and 2 (JSBSim's C++ logging writes to both) into a temporary
@@ -90,8 +81,10 @@ class Model:
         fdm.set_debug_level(0)
         fdm.set_aircraft_path(self.parent)
         # Files' <output> elements open their CSV at run_ic() even with output disabled
-        # (FGOutput::InitModel): send them to a scratch folder, not into the package.
-        fdm.set_output_path(_scratch())
+        # (FGOutput::InitModel): send them to a scratch folder of this model's own (two models
+        # of one aircraft cannot share the file), not into the package.
+        self._scratch = tempfile.TemporaryDirectory(prefix="jsbsim_compare_")
+        fdm.set_output_path(self._scratch.name)
         log = []
         try:
             with captured_stderr(log):
