@@ -124,13 +124,17 @@ class Model:
         self.fdm[prop] = value
         return True
 
-    def start_engines(self):
+    def start_engines(self, altitude_ft=5000.0, kcas=100.0):
         """Starts every engine as JSBSim's `<running>-1` initial condition does:
         FGPropulsion::InitRunning(-1) (property propulsion/set-running), which sets throttle and
-        mixture to 1 and runs FGPropulsion::GetSteadyState. Needs a state, so it follows one
-        run_ic(). Magnetos to 3 (both) for piston engines."""
+        mixture to 1 and runs FGPropulsion::GetSteadyState. It needs a state in flight (at the
+        default IC, on the ground at rest, the c310's engines do not keep running), so it
+        follows one run_ic() at (altitude_ft, kcas). Mixture 1 and magnetos 3 (both), as the
+        trim grid's engines."""
         if self.n_engines == 0:
             return
+        self.fdm["ic/h-sl-ft"] = altitude_ft
+        self.fdm["ic/vc-kts"] = kcas
         self.run_ic()
         self.fdm["propulsion/set-running"] = -1
         for i in range(self.n_engines):

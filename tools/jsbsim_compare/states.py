@@ -47,7 +47,6 @@ DEFAULTS = {
     "alpha_deg": (-5.0, 15.0),
     "beta_deg": (-8.0, 8.0),
     "kcas": (50.0, 200.0),
-    "mach": (0.1, 0.9),
     "p_hat": (-0.1, 0.1),  # p b / (2 V)
     "q_hat": (-0.03, 0.03),  # q c / (2 V)
     "r_hat": (-0.1, 0.1),  # r b / (2 V)
@@ -236,6 +235,16 @@ class StateSetter:
             "speedbrake": m.get("fcs/speedbrake-pos-norm", None),
             "spoiler": m.get("fcs/spoiler-pos-norm", None),
             "cl_squared": m.get("aero/cl-squared", None),
+            # each engine's steady state, for a comparison engine by engine
+            "engine_rpm": [m.get(f"propulsion/engine[{i}]/engine-rpm", None)
+                           for i in range(m.n_engines)],
+            "thrust": [m.get(f"propulsion/engine[{i}]/thrust-lbs", 0.0) * U.LBF
+                       for i in range(m.n_engines)],
+            "engine_running": [bool(m.get(f"propulsion/engine[{i}]/set-running", 0.0))
+                               for i in range(m.n_engines)],
+            "fuel_mass": f["propulsion/total-fuel-lbs"] * U.LB,
+            "cg_structural": [f["inertia/cg-x-in"] * U.IN, f["inertia/cg-y-in"] * U.IN,
+                              f["inertia/cg-z-in"] * U.IN],
         }
         st["aileron"] = 0.5 * (st["left_aileron"] - st["right_aileron"])
         raw = self.loads_raw()

@@ -2,6 +2,7 @@
 
 FT = 0.3048  # m per ft (international foot)
 IN = 0.0254  # m per inch
+LB = 0.45359237  # kg per pound (mass)
 LBF = 4.4482216152605  # N per lbf (1 lb avoirdupois x standard gravity 9.80665 m/s^2)
 LBFFT = LBF * FT  # N m per lbf ft
 SLUG = LBF / FT  # kg per slug (lbf s^2/ft)
