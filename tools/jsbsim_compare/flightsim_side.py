@@ -21,7 +21,7 @@ import os
 import subprocess
 import tempfile
 
-from .states import COMPONENTS
+from .states import COMPONENTS, settled
 
 
 def run(binary, *args, timeout=120):
@@ -89,12 +89,15 @@ def loads(binary, xml, forces_doc):
 
 def compare(forces_doc, fs_states):
     """The largest difference of each component over the states, relative to the state's force
-    scale (qbar S for X, Y, Z; qbar S b for L, N; qbar S c for M), aero and prop separately."""
+    scale (qbar S for X, Y, Z; qbar S b for L, N; qbar S c for M), aero and prop separately,
+    over the states whose JSBSim loads settled (states.settled)."""
     out = {}
     for part in ("aero", "prop"):
         worst = {c: 0.0 for c in COMPONENTS}
         where = {c: None for c in COMPONENTS}
         for i, (rec, fs) in enumerate(zip(forces_doc["states"], fs_states)):
+            if not settled(rec):
+                continue
             js = rec["jsbsim"]
             sc = js["scale"]
             scales = [sc["force"]] * 3 + [sc["moment_lateral"], sc["moment_pitch"],
@@ -107,5 +110,5 @@ def compare(forces_doc, fs_states):
                     worst[c], where[c] = d, i
         out[part] = {"max_relative": worst, "state": where}
     out["max_relative"] = max(max(out[p]["max_relative"].values()) for p in ("aero", "prop"))
-    out["states"] = min(len(forces_doc["states"]), len(fs_states))
+    out["states"] = sum(1 for r in forces_doc["states"][:len(fs_states)] if settled(r))
     return out

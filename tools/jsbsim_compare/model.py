@@ -6,6 +6,7 @@ FGFDMExec::RunIC, FGPropulsion::InitRunning/GetSteadyState, FGKinemat::Run.
 
 import contextlib
 import os
+import re
 import sys
 import tempfile
 import time
@@ -67,6 +68,10 @@ def captured_stderr(sink):
             sink.append(tmp.read().decode("utf-8", "replace"))
 
 
+_MISSING = re.compile(r"The property (\S+) does not exist")
+MAX_DEFAULTED = 20
+
+
 class LoadError(RuntimeError):
     pass
 
@@ -74,7 +79,9 @@ class LoadError(RuntimeError):
 class Model:
     """One FGFDMExec with one aircraft loaded; `load_s` is the wall time of the load."""
 
-    def __init__(self, aircraft):
+    def __init__(self, aircraft, default_missing=True):
+        self.default_missing = default_missing
+        self.defaulted = []
         self.parent, self.name, self.xml = resolve(aircraft)
         t0 = time.perf_counter()
         fdm = jsbsim.FGFDMExec(root_dir())
@@ -101,12 +108,26 @@ class Model:
 
     def run_ic(self):
         """FGFDMExec::RunIC: the state from the IC, every model run twice at dt = 0 (integration
-        suspended). Its output-file noise is captured; a failure raises with JSBSim's message."""
-        log = []
-        with captured_stderr(log):
-            ok = self.fdm.run_ic()
-        if not ok:
-            raise RuntimeError(f"{self.name}: run_ic failed: {_last(log)}")
+        suspended). Its output-file noise is captured; a failure raises with JSBSim's message.
+        A property the model reads and nothing defines (the FlightGear-only ones: fleet.md's
+        `/sim/model/pushback/...`, `/controls/...`, `systems/radar/range`) is created at 0 when
+        `self.default_missing` is true, named in `self.defaulted`, and the run repeated."""
+        for _ in range(MAX_DEFAULTED):
+            log = []
+            try:
+                with captured_stderr(log):
+                    ok = self.fdm.run_ic()
+            except Exception as e:  # FGPropertyValue::GetValue: "The property P does not exist"
+                missing = _MISSING.search(str(e))
+                if not (missing and self.default_missing):
+                    raise
+                self.fdm[missing.group(1)] = 0.0
+                self.defaulted.append(missing.group(1))
+                continue
+            if not ok:
+                raise RuntimeError(f"{self.name}: run_ic failed: {_last(log)}")
+            return
+        raise RuntimeError(f"{self.name}: more than {MAX_DEFAULTED} missing properties")
 
     def has(self, prop):
         return self.pm.hasNode(prop)

@@ -6,6 +6,7 @@ page says "not run" and why (flightsim's own message), never a value.
 
 import json
 import math
+import re
 import os
 import time
 
@@ -15,6 +16,7 @@ from . import fleet as fleet_mod
 from . import flightsim_side, states, trim
 from . import units as U
 from .model import LoadError, Model
+from .states import SETTLE_MAX
 
 CLASSES_COMPARED = ("airplane", "glider")
 
@@ -44,7 +46,7 @@ def flightsim_trims(doc, binary, glider=False):
         alt = p["altitude_ft"] * U.FT
         fs = flightsim_side.trim(binary, xml, alt, p["kcas"] * U.KT, glider=glider)
         p["flightsim"] = fs
-        if fs["trimmed"] and not p["trimmed"]:
+        if fs["trimmed"] and not effective(p)[0]["trimmed"]:
             st = {k: fs[k] for k in ("alpha", "beta", "theta", "phi", "elevator", "aileron",
                                      "rudder") if fs.get(k) is not None}
             st.update(altitude=alt, speed=fs["speed"], throttle=fs.get("throttle") or 0.0)
@@ -80,9 +82,15 @@ def run_aircraft(name, cls, a):
     try:
         fdoc = _cached(base + ".forces.json", a.reuse, lambda: states.forces(name, a.states, a.seed))
         res["states"] = len(fdoc["states"])
-        res["settled"] = sum(1 for r in fdoc["states"]
-                             if r["settle"]["change"] <= states.SETTLE_TOL)
+        res["settled"] = sum(1 for r in fdoc["states"] if states.settled(r))
+        moving = {}
+        for r in fdoc["states"]:
+            if not states.settled(r):
+                k = r["settle"].get("moving") or "loads"
+                moving[k] = moving.get(k, 0) + 1
+        res["unsettled"] = moving
         res["readback"] = readback_errors(fdoc)
+        res["defaulted"] = fdoc.get("defaulted", {}).get("properties", [])
         fs, msg = flightsim_side.loads(a.flightsim, m.xml, fdoc)
         res["forces"] = flightsim_side.compare(fdoc, fs) if fs else {"not_run": msg}
     except Exception as e:
@@ -100,12 +108,30 @@ def cruise_modes(name, xml, tdoc, binary, glider):
     those JSBSim trims, else 120 KCAS)."""
     pts = tdoc["points"]
     fs_ok = [p["kcas"] for p in pts if p.get("flightsim", {}).get("trimmed")]
-    js_ok = [p["kcas"] for p in pts if p["trimmed"]]
+    js_ok = [p["kcas"] for p in pts if effective(p)[0]["trimmed"]]
     pool = fs_ok or js_ok or [120.0]
     kcas = pool[len(pool) // 2]
     out = flightsim_side.modes(binary, xml, tdoc["altitude_ft"] * U.FT, kcas * U.KT, glider)
     out["kcas"] = kcas
     return out
+
+
+def effective(p):
+    """A grid point's JSBSim trim: FGTrim as fleet.md ran it, or, where the model stopped on a
+    property nothing defines, the run with those properties at 0 (flagged)."""
+    d = p.get("with_defaults")
+    if not p["trimmed"] and d and d.get("trimmed"):
+        return d, True
+    return p, False
+
+
+_FILE_LINE = re.compile(r"\S+\.(xml|json)(:\d+)*")
+
+
+def _generic(text):
+    """A message without its file name and line (so one cause reads once for many files) and
+    without this machine's paths."""
+    return _FILE_LINE.sub("FILE", text or "")
 
 
 def _deg(x):
@@ -161,18 +187,23 @@ def render(rows, fleet, meta):
           f"CAS {rb['cas']:.1e} m/s, Mach {rb['mach']:.1e}; alphadot and betadot "
           f"{rb['alphadot']:.1e} rad/s.")
 
-    def trims(rs):
-        n_ac = sum(1 for r in rs if r.get("trim", {}).get("trimmed", 0) > 0)
-        n_pt = sum(r.get("trim", {}).get("trimmed", 0) for r in rs)
+    def trims(rs, key="trimmed"):
+        def n(r):
+            t = r.get("trim", {})
+            return t.get(key, t.get("trimmed", 0))
+        n_ac = sum(1 for r in rs if n(r) > 0)
+        n_pt = sum(n(r) for r in rs)
         n_all = sum(len(r.get("trim", {}).get("points", [])) for r in rs)
         return n_ac, n_pt, n_all
 
     a_ac, a_pt, a_all = trims(airplanes)
+    d_ac, d_pt, _ = trims(airplanes, "trimmed_with_defaults")
     g_ac, g_pt, g_all = trims(gliders)
     w(f"- JSBSim's FGTrim (5,000 ft, 50–350 KCAS, level): {a_ac} of the {len(airplanes)} "
       f"airplanes trim at one speed or more ({a_pt} of {a_all} points; "
-      "`../shared/reference/jsbsim-fleet.md` measured 25 of 42, 96 of 378); gliders "
-      f"{g_ac} of {len(gliders)} ({g_pt} of {g_all} points, gamma fixed at 0).")
+      "`../shared/reference/jsbsim-fleet.md` measured 25 of 42, 96 of 378); with the "
+      f"FlightGear-only properties some models read set to 0, {d_ac} airplanes, {d_pt} points; "
+      f"gliders {g_ac} of {len(gliders)} ({g_pt} of {g_all} points, gamma fixed at 0).")
     fs_run = [r for r in rows if r.get("trim") and any(
         p.get("flightsim", {}).get("trimmed") for p in r["trim"]["points"])]
     w(f"- flightsim trims at one speed or more: {len(fs_run)} of {len(rows)}"
@@ -189,7 +220,7 @@ def render(rows, fleet, meta):
     # ---- the table
     w("## Each airplane")
     w("")
-    w("| aircraft | class | loads in JSBSim | states set | forces match (largest difference / "
+    w("| aircraft | class | loads in JSBSim | states set (settled) | forces match (largest difference / "
       "force scale) | JSBSim trims (of 9) | flightsim trims (of 9) | modes at cruise (Level) |")
     w("|---|---|---|---|---|---|---|---|")
     notes = []
@@ -197,20 +228,33 @@ def render(rows, fleet, meta):
         name = r["name"]
         if not r.get("loads"):
             w(f"| {name} | {r['class']} | no | — | — | — | — | — |")
-            notes.append(f"- {name}: {r.get('load_error')}")
+            notes.append((name, r.get("load_error")))
             continue
         f = r.get("forces", {})
         if "not_run" in f:
             fm = "not run"
-            notes.append(f"- {name}: forces not compared: {f['not_run']}")
+            notes.append((name, f"forces not compared: {f['not_run']}"))
         elif "max_relative" in f:
             fm = _fmt_rel(f["max_relative"])
         else:
             fm = "not run"
-            notes.append(f"- {name}: {r.get('forces_error')}")
+            notes.append((name, r.get("forces_error")))
         t = r.get("trim", {})
         pts = t.get("points", [])
         js = f"{t.get('trimmed', 0)}"
+        n_def = t.get("trimmed_with_defaults", t.get("trimmed", 0))
+        if n_def != t.get("trimmed", 0):
+            js += f" ({n_def} with defaults)"
+        if r.get("unsettled"):
+            what = ", ".join(f"{n} with the {k} still moving" for k, n in r["unsettled"].items())
+            notes.append((name, f"{r['states'] - r['settled']} of {r['states']} states never "
+                          f"settle in JSBSim ({what}; {SETTLE_MAX} passes): left out of the "
+                          "comparison (see the method)"))
+        d = r.get("defaulted") or []
+        if d:
+            notes.append((name, f"reads {', '.join('`' + x + '`' for x in d)}, which nothing in "
+                          "JSBSim defines (FlightGear's): set to 0 for the states and for the "
+                          "trims \"with defaults\""))
         fs_pts = [p.get("flightsim", {}) for p in pts]
         if any(p.get("trimmed") for p in fs_pts):
             fst = f"{sum(1 for p in fs_pts if p.get('trimmed'))}"
@@ -218,24 +262,24 @@ def render(rows, fleet, meta):
             fst = "not run"
             msg = next((p.get("message") for p in fs_pts if p.get("message")), "")
             if msg:
-                notes.append(f"- {name}: flightsim trim: {msg}")
+                notes.append((name, f"flightsim trim: {msg}"))
         md = r.get("modes", {})
         if md.get("ok"):
             mdt = f"{len(md['modes'])} at {md['kcas']:g} KCAS (Level {md['worst_level']})"
         else:
             mdt = "not run"
-        w(f"| {name} | {r['class']} | yes | {r.get('states', 0)} | {fm} | {js} | {fst} | {mdt} |")
+            notes.append((name, f"flightsim modes: {md.get('message', '')}"))
+        w(f"| {name} | {r['class']} | yes | {r.get('states', 0)} ({r.get('settled', 0)}) | {fm} | {js} | {fst} | {mdt} |")
     w("")
     if notes:
-        w("Why a cell says \"not run\" (the first message of each):")
+        w("Why a cell says \"not run\", and what JSBSim needed (messages with the file and line "
+          "replaced by FILE, grouped):")
         w("")
-        seen = set()
-        for n in notes:
-            key = n.split(":", 2)[-1]
-            if key in seen and "flightsim" in n:
-                continue
-            seen.add(key)
-            w(n)
+        groups = {}
+        for name, text in notes:
+            groups.setdefault(_generic(text), []).append(name)
+        for text, names in groups.items():
+            w(f"- {', '.join(names)}: {text}")
         w("")
     # ---- trims side by side
     w("## Trims side by side")
@@ -250,23 +294,25 @@ def render(rows, fleet, meta):
     w("|---|---|---|---|---|---|---|---|---|---|---|")
     other = []
     for r in rows:
-        for p in r.get("trim", {}).get("points", []):
-            fs = p.get("flightsim", {})
+        for p0 in r.get("trim", {}).get("points", []):
+            p, defaulted = effective(p0)
+            fs = p0.get("flightsim", {})
             if not p["trimmed"] and not fs.get("trimmed"):
                 if p.get("message") and p["message"] != "Trim Failed":
                     other.append(f"- {r['name']} at {p['kcas']:g} KCAS: {p['message']}")
                 continue
-            note = ""
+            note = "JSBSim with FlightGear-only properties at 0; " if defaulted else ""
             if fs.get("trimmed") and not p["trimmed"]:
-                acc = p.get("jsbsim_at_flightsim", {})
+                acc = p0.get("jsbsim_at_flightsim", {})
                 if "error" in acc:
-                    note = f"JSBSim cannot evaluate flightsim's trim: {acc['error']}"
+                    note += f"JSBSim cannot evaluate flightsim's trim: {acc['error']}"
                 elif acc:
                     lin = max(abs(acc[k]) for k in ("udot", "vdot", "wdot"))
                     ang = max(abs(acc[k]) for k in ("pdot", "qdot", "rdot"))
-                    note = (f"JSBSim at flightsim's trim: {lin:.1e} m/s², {ang:.1e} rad/s²")
+                    note += f"JSBSim at flightsim's trim: {lin:.1e} m/s², {ang:.1e} rad/s²"
             elif not fs.get("trimmed"):
-                note = "flightsim: " + (fs.get("message") or "not run")
+                msg = _generic(fs.get("message") or "not run")
+                note += "flightsim: " + (msg if len(msg) <= 100 else msg[:97] + "...")
             w(f"| {r['name']} | {p['kcas']:g} | {_deg(p.get('alpha'))} | {_deg(fs.get('alpha'))} "
               f"| {_deg(p.get('theta'))} | {_deg(fs.get('theta'))} | {_deg(p.get('elevator'))} "
               f"| {_deg(fs.get('elevator'))} | {_thr(p.get('throttle'))} "
@@ -359,7 +405,8 @@ def report(a):
     timing = _cached(os.path.join(a.results, "timing.json"), a.reuse,
                      lambda: trim.timing("c172x", kcas=90.0))
     meta = {"jsbsim": jsbsim.__version__, "flightsim": a.flightsim, "timing": timing}
+    page = render(rows, fl, meta)
     with open(a.out, "w") as f:
-        f.write(render(rows, fl, meta))
+        f.write(page)
     with open(os.path.join(a.results, "report.json"), "w") as f:
         json.dump({"rows": rows, "meta": meta}, f, indent=1)

@@ -61,6 +61,15 @@ SETTLE_TOL = 1e-13
 SETTLE_MAX = 30
 
 
+def settled(rec):
+    """Whether a state's loads and positions reached their fixed point (StateSetter.settle).
+    Some never do: governed propellers (B17, c310, DHC6, L410, pc7, ...), whose RPM keeps
+    moving in FGPropulsion::GetSteadyState's 0.5 s steps; flight-control integrators (f22's
+    rate-command FCS), which wind at every frame; a time-driven wing (Pterosaur). Such a
+    state's loads are not a function of the state, and are left out of the comparison."""
+    return rec["settle"]["passes"] < SETTLE_MAX or rec["settle"]["change"] <= SETTLE_TOL
+
+
 def sampling_ranges(xml_path):
     """The ranges the states are drawn in, and where each comes from."""
     tr = table_ranges(xml_path)
@@ -172,25 +181,31 @@ class StateSetter:
 
     def settle(self):
         """run_ic() + steady engines until the loads and positions are a fixed point; returns
-        (passes, last change relative to the force scale)."""
+        (passes, last change of the loads relative to the force scale, what still moved:
+        "aero", "prop" or "positions" (rad), the largest part)."""
         last = None
-        change = math.inf
+        change, moving = math.inf, None
         for k in range(1, SETTLE_MAX + 1):
             self.m.run_ic()
             if self.m.n_engines:
                 self.f.get_propulsion().get_steady_state()
                 self.m.run_ic()  # the aerodynamics again, with the steady engines (propwash)
-            cur = self.loads_raw() + self.positions_raw()
+            cur = (self.loads_raw(), self.positions_raw())
             scale = max(abs(self.f["aero/qbar-psf"]) * self.S, 1.0)
             if last is not None:
-                change = max(abs(a - b) for a, b in zip(cur, last)) / scale
-                if change <= SETTLE_TOL:
-                    return k, change
+                d = {"aero": max(abs(a - b) for a, b in zip(cur[0][:6], last[0][:6])) / scale,
+                     "prop": max(abs(a - b) for a, b in zip(cur[0][6:], last[0][6:])) / scale,
+                     "positions": max([abs(a - b) for a, b in zip(cur[1], last[1])] or [0.0])}
+                change = max(d["aero"], d["prop"])
+                if change <= SETTLE_TOL and d["positions"] <= SETTLE_TOL:
+                    return k, change, None
+                moving = max(d, key=d.get)
             last = cur
-        return SETTLE_MAX, change
+        return SETTLE_MAX, change, moving
 
     def loads_raw(self):
-        return [self.f[p] for p in LOAD_PROPS["aero"] + LOAD_PROPS["prop"]]
+        # a model without engines has no propulsion properties (FGPropulsion::bind): zero loads
+        return [self.m.get(p, 0.0) for p in LOAD_PROPS["aero"] + LOAD_PROPS["prop"]]
 
     def positions_raw(self):
         m = self.m
@@ -242,7 +257,7 @@ class StateSetter:
                        for i in range(m.n_engines)],
             "engine_running": [bool(m.get(f"propulsion/engine[{i}]/set-running", 0.0))
                                for i in range(m.n_engines)],
-            "fuel_mass": f["propulsion/total-fuel-lbs"] * U.LB,
+            "fuel_mass": m.get("propulsion/total-fuel-lbs", 0.0) * U.LB,
             "cg_structural": [f["inertia/cg-x-in"] * U.IN, f["inertia/cg-y-in"] * U.IN,
                               f["inertia/cg-z-in"] * U.IN],
         }
@@ -275,10 +290,10 @@ class StateSetter:
         self.f["ic/p-rad_sec"] = p
         self.f["ic/q-rad_sec"] = q
         self.f["ic/r-rad_sec"] = rr
-        passes, change = self.settle()
+        passes, change, moving = self.settle()
         st, loads = self.read()
         return {"requested": dict(r, p=p, q=q, r=rr), "state": st, "jsbsim": loads,
-                "settle": {"passes": passes, "change": change}}
+                "settle": {"passes": passes, "change": change, "moving": moving}}
 
 
 def forces(aircraft, n=200, seed=1):
@@ -295,6 +310,8 @@ def forces(aircraft, n=200, seed=1):
         "axes": "body: x forward, y right, z down; moments about the CG; SI (N, N m)",
         "alphadot": "held at 0 (forces/hold-down = 1): give flightsim alphadot = betadot = 0",
         "n_engines": m.n_engines,
+        "defaulted": {"properties": list(m.defaulted), "value": 0.0,
+                      "why": "read by the model, defined by nothing in JSBSim (FlightGear's)"},
         "states": records,
     }
 

@@ -15,7 +15,7 @@ import time
 import jsbsim
 
 from . import units as U
-from .model import LoadError, Model, captured_stderr, write_ic_file, _last
+from .model import LoadError, Model, captured_stderr, write_ic_file
 from .states import StateSetter
 
 GRID_KCAS = (50, 70, 90, 120, 160, 200, 250, 300, 350)
@@ -36,22 +36,25 @@ def aileron(m):
     return 0.5 * (m.get("fcs/left-aileron-pos-rad", 0.0) - m.get("fcs/right-aileron-pos-rad", 0.0))
 
 
-def trim_point(aircraft, altitude_ft, kcas, workdir=None):
-    """One FGTrim at (altitude, KCAS), level. Returns a dict: trimmed, values, message."""
+def trim_point(aircraft, altitude_ft, kcas, workdir=None, default_missing=False):
+    """One FGTrim at (altitude, KCAS), level. Returns (dict: trimmed, values, message, the
+    properties defaulted to 0; the model). A model that reads a property nothing defines stops
+    as fleet.md measured; with default_missing those properties are created at 0 first."""
     t0 = time.perf_counter()
-    m = Model(aircraft)
+    m = Model(aircraft, default_missing=default_missing)
     workdir = workdir or tempfile.mkdtemp(prefix="jsbsim_ic_")
     ic = os.path.join(workdir, "ic.xml")
     write_ic_file(ic, altitude_ft, kcas)
     log = []
     out = {"kcas": kcas, "altitude_ft": altitude_ft}
+    t1 = None
     try:
         with captured_stderr(log):
             m.fdm.load_ic(ic, False)
-            for i in range(m.n_engines):
-                m.set(f"fcs/mixture-cmd-norm[{i}]", 1.0)
-            m.set("propulsion/magneto_cmd", 3)
-            m.fdm.run_ic()
+        for i in range(m.n_engines):
+            m.set(f"fcs/mixture-cmd-norm[{i}]", 1.0)
+        m.set("propulsion/magneto_cmd", 3)
+        m.run_ic()
         t1 = time.perf_counter()
         with captured_stderr(log):
             m.fdm["simulation/do_simple_trim"] = 1
@@ -61,9 +64,11 @@ def trim_point(aircraft, altitude_ft, kcas, workdir=None):
         out["message"] = "Trim Failed"
     except Exception as e:  # a missing property, an engine that cannot start, ...
         out["trimmed"] = False
-        out["message"] = f"{type(e).__name__}: {e} {_last(log)}".strip()
-    out["trim_s"] = time.perf_counter() - (locals().get("t1") or t0)
+        out["message"] = " ".join(f"{type(e).__name__}: {e}".split("\n")[0].split())
+    out["trim_s"] = time.perf_counter() - (t1 or t0)
     out["load_s"] = m.load_s
+    if m.defaulted:
+        out["defaulted"] = list(m.defaulted)
     f = m.fdm
     if out["trimmed"]:
         out.update(alpha=f["aero/alpha-rad"], theta=f["attitude/theta-rad"],
@@ -79,16 +84,22 @@ def trim_point(aircraft, altitude_ft, kcas, workdir=None):
 
 
 def trim_grid(aircraft, altitude_ft=5000.0, speeds=GRID_KCAS):
+    """FGTrim at each speed, as fleet.md measured; a model that stops on a property nothing
+    defines is trimmed again with those properties at 0 (point["with_defaults"])."""
     points = []
     for v in speeds:
         try:
             p, _ = trim_point(aircraft, altitude_ft, v)
+            if not p["trimmed"] and "does not exist" in p.get("message", ""):
+                p["with_defaults"], _ = trim_point(aircraft, altitude_ft, v, default_missing=True)
         except LoadError as e:
             p = {"kcas": v, "altitude_ft": altitude_ft, "trimmed": False, "message": str(e)}
         points.append(p)
     return {"aircraft": aircraft, "jsbsim_version": jsbsim.__version__,
             "altitude_ft": altitude_ft, "points": points,
-            "trimmed": sum(1 for p in points if p["trimmed"])}
+            "trimmed": sum(1 for p in points if p["trimmed"]),
+            "trimmed_with_defaults": sum(1 for p in points if p["trimmed"] or
+                                         p.get("with_defaults", {}).get("trimmed"))}
 
 
 def timing(aircraft, altitude_ft=5000.0, kcas=120.0, repeat=5):
@@ -171,11 +182,11 @@ def accelerations(aircraft, state):
             c, p = _solve_command(m, cmd, position, state[name], settle)
             achieved[name] = {"command": c, "position": p, "target": state[name]}
     achieved["throttle"] = [m.get(f"fcs/throttle-pos-norm[{i}]", 0.0) for i in range(m.n_engines)]
-    passes, change = settle()
+    passes, change, moving = settle()
     st, loads = setter.read()
     f = m.fdm
     return {"aircraft": m.name, "state": st, "surfaces": achieved,
             "theta": f["attitude/theta-rad"], "phi": f["attitude/phi-rad"],
-            "accelerations": _accelerations(f), "settle": {"passes": passes, "change": change},
+            "accelerations": _accelerations(f), "settle": {"passes": passes, "change": change, "moving": moving},
             "note": "WGS84 rotating Earth, JSBSim's gravity at the altitude (flat-Earth models "
                     "differ by about 1e-3 m/s^2 from Earth rate and gravity terms)"}
