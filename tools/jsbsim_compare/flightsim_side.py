@@ -33,6 +33,8 @@ def run(binary, *args, timeout=120):
                            timeout=timeout)
     except subprocess.TimeoutExpired:
         return None, f"flightsim {args[0]}: timed out after {timeout} s"
+    except OSError as e:  # not executable, being rebuilt, ...
+        return None, f"not run: flightsim binary {binary}: {e.strerror}"
     if p.returncode != 0:
         msg = (p.stderr.strip() or p.stdout.strip()).splitlines()
         return None, msg[-1] if msg else f"exit status {p.returncode}"

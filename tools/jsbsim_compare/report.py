@@ -19,6 +19,7 @@ from .model import LoadError, Model
 from .states import SETTLE_MAX
 
 CLASSES_COMPARED = ("airplane", "glider")
+TIMED = (("c172x", 90.0), ("737", 250.0))
 
 
 def readback_errors(doc):
@@ -208,12 +209,12 @@ def render(rows, fleet, meta):
         p.get("flightsim", {}).get("trimmed") for p in r["trim"]["points"])]
     w(f"- flightsim trims at one speed or more: {len(fs_run)} of {len(rows)}"
       + ("" if fs_run else " (flightsim's part not run: see the messages below)") + ".")
-    if meta.get("timing"):
-        t = meta["timing"]["median"]
+    for tm in meta.get("timing") or []:
+        t = tm["median"]
         lin = t["linearization_s"]
-        w(f"- JSBSim's wall time for {meta['timing']['aircraft']} at "
-          f"{meta['timing']['kcas']:g} KCAS (median of {meta['timing']['repeat']}, in process): "
-          f"load {t['load_s'] * 1e3:.1f} ms, FGTrim {t['trim_s'] * 1e3:.1f} ms, "
+        w(f"- JSBSim's wall time for {tm['aircraft']} at {tm['kcas']:g} KCAS, 5,000 ft (median "
+          f"of {tm['repeat']}, in one Python process, on this shared 2-core machine): load "
+          f"{t['load_s'] * 1e3:.1f} ms, FGTrim {t['trim_s'] * 1e3:.1f} ms, "
           + (f"FGLinearization {lin * 1e3:.0f} ms" if lin else "FGLinearization not run")
           + ".")
     w("")
@@ -328,6 +329,29 @@ def render(rows, fleet, meta):
                 seen.add(k)
                 w(o)
         w("")
+    # ---- the airplanes JSBSim never trims
+    never = [r for r in rows if r["class"] == "airplane" and r.get("trim")
+             and not any(effective(p)[0]["trimmed"] for p in r["trim"]["points"])]
+    if never:
+        w("## The airplanes JSBSim never trims")
+        w("")
+        w("With what the harness saw of each in JSBSim (states whose loads never reach a fixed "
+          "point hint at why FGTrim, which evaluates the same model the same way, gives up) and "
+          "what flightsim found:")
+        w("")
+        w("| aircraft | unsettled states (of the states set) | what still moves | flightsim (its "
+          "trims, or its message) |")
+        w("|---|---|---|---|")
+        for r in never:
+            un = r.get("unsettled") or {}
+            n_un = sum(un.values())
+            what = ", ".join(f"{k} {n}" for k, n in un.items()) or "—"
+            fs = [p.get("flightsim", {}) for p in r["trim"]["points"]]
+            ok = [p for p in fs if p.get("trimmed")]
+            fst = (f"trims at {len(ok)} speeds" if ok else _generic(
+                next((p.get("message") for p in fs if p.get("message")), "not run"))[:100])
+            w(f"| {r['name']} | {n_un} of {r.get('states', 0)} | {what} | {fst} |")
+        w("")
     w(METHOD)
     return "\n".join(L) + "\n"
 
@@ -402,8 +426,9 @@ def report(a):
         t0 = time.perf_counter()
         rows.append(run_aircraft(rec["name"], rec["class"], a))
         print(f"{rec['name']}: {time.perf_counter() - t0:.1f} s", flush=True)
-    timing = _cached(os.path.join(a.results, "timing.json"), a.reuse,
-                     lambda: trim.timing("c172x", kcas=90.0))
+    # a piston airplane and a jet, each at a speed FGTrim trims
+    timing = [_cached(os.path.join(a.results, f"timing-{n}.json"), a.reuse,
+                      lambda n=n, v=v: trim.timing(n, kcas=v)) for n, v in TIMED]
     meta = {"jsbsim": jsbsim.__version__, "flightsim": a.flightsim, "timing": timing}
     page = render(rows, fl, meta)
     with open(a.out, "w") as f:

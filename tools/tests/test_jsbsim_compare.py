@@ -262,3 +262,20 @@ def test_flightsim_missing_is_not_run_never_a_value(tmp_path):
     side = next(ln for ln in page.splitlines() if ln.startswith("| analytic | 90"))
     cells = [c.strip() for c in side.split("|")[1:-1]]
     assert cells[2] == "1.146" and cells[3] == ""  # JSBSim's alpha in degrees; flightsim's empty
+
+
+def test_accelerations_command_reads_flightsim_trim_json(tmp_path):
+    import json
+    from jsbsim_compare import cli
+    p, _ = trim.trim_point("c172x", 5000.0, 90.0)
+    # the document `flightsim trim --json` prints (condition + trim), with JSBSim's trim in it
+    doc = {"condition": {"altitude": 5000.0 * U.FT, "speed": p["airspeed"], "gamma": 0.0},
+           "trim": {k: p[k] for k in ("alpha", "beta", "theta", "phi", "elevator", "aileron",
+                                      "rudder")}}
+    doc["trim"]["throttle"] = p["throttle"][0]
+    src, out = tmp_path / "trim.json", tmp_path / "acc.json"
+    src.write_text(json.dumps(doc))
+    assert cli.main(["accelerations", "c172x", "--state", str(src), "--json", str(out)]) == 0
+    acc = json.loads(out.read_text())["accelerations"]
+    for k, v in p["accelerations"].items():  # as test_jsbsim_trim_and_its_accelerations_...
+        assert acc[k] == pytest.approx(v, abs=1e-8)
