@@ -7,16 +7,24 @@ line on stderr):
   throttle, ...);
 - `flightsim modes FILE.xml --altitude M --cas M/S --json`: longitudinal/lateral modes and
   handling_qualities.verdicts[].level;
-- loads at given states, the facade call jsbsim-fdm is adding, expected on the CLI as
+- loads at given states: jsbsim-fdm's facade call `LoadsAt(aircraft, altitude, v_B, w_B, u,
+  alphadot)` (include/flightsim/analysis.hpp on that branch), expected on the CLI as
   `flightsim loads FILE.xml --states STATES.json --json`, STATES.json being the `forces`
-  subcommand's document (each state's "state": air data JSBSim had, SI and rad, alphadot = 0,
-  surface positions, throttle per engine), answering
+  subcommand's document (each state's "state": the air data JSBSim had, SI and rad, alphadot =
+  0, surface positions, throttle per engine), answering
   `{"states": [{"aero": {"force": [X, Y, Z], "moment": [L, M, N]}, "prop": {...}}, ...]}` in N
   and N m, body axes (x forward, y right, z down), about the CG. Until that exists the
   comparison is "not run", with flightsim's own message.
+
+The loads must be evaluated at JSBSim's air data (density, pressure, temperature, speed of
+sound: the state's fields), not at an ISA altitude: JSBSim's standard atmosphere
+(FGStandardAtmosphere: geometric to geopotential altitude, R = 1716.56 ft lbf/(slug R)) and
+flightsim's (include/flightsim/atmosphere.hpp) part by more than the 1e-6 the comparison asks
+for; `atmosphere_gap` measures by how much on the states drawn.
 """
 
 import json
+import math
 import os
 import subprocess
 import tempfile
@@ -114,3 +122,33 @@ def compare(forces_doc, fs_states):
     out["max_relative"] = max(max(out[p]["max_relative"].values()) for p in ("aero", "prop"))
     out["states"] = sum(1 for r in forces_doc["states"][:len(fs_states)] if settled(r))
     return out
+
+
+# flightsim's ISA (include/flightsim/atmosphere.hpp, troposphere), to measure the gap only
+_R, _T0, _P0, _LAPSE, _G0 = 287.05287, 288.15, 101325.0, 0.0065, 9.80665
+_EARTH_RADIUS = 20855531.5 * 0.3048  # FGStandardAtmosphere's, for geometric -> geopotential
+
+
+def _isa(h):
+    T = _T0 - _LAPSE * h
+    p = _P0 * (T / _T0) ** (_G0 / (_LAPSE * _R))
+    return p / (_R * T), math.sqrt(1.4 * _R * T)
+
+
+def atmosphere_gap(forces_docs):
+    """Largest relative difference of density and speed of sound between JSBSim's atmosphere at
+    the states and flightsim's ISA at the same altitude taken as geopotential, or converted to
+    geopotential as JSBSim converts it (states below the tropopause)."""
+    gap = {"as_geopotential": [0.0, 0.0], "converted": [0.0, 0.0]}
+    for doc in forces_docs:
+        for rec in doc["states"]:
+            s = rec["state"]
+            h = s["altitude"]
+            if h > 11000.0:
+                continue
+            for key, hh in (("as_geopotential", h), ("converted", h * _EARTH_RADIUS / (_EARTH_RADIUS + h))):
+                rho, a = _isa(hh)
+                g = gap[key]
+                g[0] = max(g[0], abs(rho / s["density"] - 1.0))
+                g[1] = max(g[1], abs(a / s["speed_of_sound"] - 1.0))
+    return gap

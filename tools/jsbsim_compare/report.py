@@ -68,7 +68,7 @@ def _cached(path, reuse, make):
     return doc
 
 
-def run_aircraft(name, cls, a):
+def run_aircraft(name, cls, a, forces_docs=None):
     """Every result for one aircraft (cached in a.results)."""
     res = {"name": name, "class": cls}
     base = os.path.join(a.results, name)
@@ -83,6 +83,8 @@ def run_aircraft(name, cls, a):
     try:
         fdoc = _cached(base + ".forces.json", a.reuse, lambda: states.forces(name, a.states, a.seed))
         res["states"] = len(fdoc["states"])
+        if forces_docs is not None:
+            forces_docs.append(fdoc)
         res["settled"] = sum(1 for r in fdoc["states"] if states.settled(r))
         moving = {}
         for r in fdoc["states"]:
@@ -217,6 +219,14 @@ def render(rows, fleet, meta):
           f"{t['load_s'] * 1e3:.1f} ms, FGTrim {t['trim_s'] * 1e3:.1f} ms, "
           + (f"FGLinearization {lin * 1e3:.0f} ms" if lin else "FGLinearization not run")
           + ".")
+    gap = meta.get("atmosphere_gap")
+    if gap:
+        g1, g2 = gap["as_geopotential"], gap["converted"]
+        w(f"- JSBSim's atmosphere against flightsim's ISA at the states' altitudes: density "
+          f"{g1[0]:.1e}, speed of sound {g1[1]:.1e} apart (relative) with the altitude taken as "
+          f"geopotential, {g2[0]:.1e} and {g2[1]:.1e} with JSBSim's geometric-to-geopotential "
+          "conversion: both above 1e-6, so flightsim's loads must be evaluated at the air data "
+          "JSBSim had (each state records it), not at an ISA altitude.")
     w("")
     # ---- the table
     w("## Each airplane")
@@ -382,7 +392,8 @@ METHOD = """## How each number is obtained
   recorded is what JSBSim then has, read back in SI and radians: altitude, density, pressure,
   temperature, speed of sound, true and calibrated airspeed, Mach, qbar, body air velocity,
   alpha, beta, `velocities/p|q|r-aero-rad_sec`, the positions `fcs/elevator-pos-rad`,
-  `fcs/left|right-aileron-pos-rad`, `fcs/rudder-pos-rad`, `fcs/throttle-pos-norm[i]`, flap,
+  `fcs/left|right-aileron-pos-rad` (and flightsim's aileron, (right − left)/2: its reader
+  takes left = −aileron, right = +aileron), `fcs/rudder-pos-rad`, `fcs/throttle-pos-norm[i]`, flap,
   gear, speedbrake, spoiler, and `aero/cl-squared`.
 - **alphadot.** JSBSim's FGAuxiliary::Run computes alphadot and betadot from the previous
   frame's body accelerations; with `forces/hold-down = 1` FGAccelerations::CalculateUVWdot sets
@@ -417,19 +428,20 @@ def report(a):
     with open(os.path.join(a.results, "fleet.json"), "w") as f:
         json.dump(fl, f, indent=1)
     wanted = a.only.split(",") if a.only else None
-    rows = []
+    rows, fdocs = [], []
     for rec in fl["aircraft"]:
         if rec["class"] not in CLASSES_COMPARED:
             continue
         if wanted and rec["name"] not in wanted:
             continue
         t0 = time.perf_counter()
-        rows.append(run_aircraft(rec["name"], rec["class"], a))
+        rows.append(run_aircraft(rec["name"], rec["class"], a, fdocs))
         print(f"{rec['name']}: {time.perf_counter() - t0:.1f} s", flush=True)
     # a piston airplane and a jet, each at a speed FGTrim trims
     timing = [_cached(os.path.join(a.results, f"timing-{n}.json"), a.reuse,
                       lambda n=n, v=v: trim.timing(n, kcas=v)) for n, v in TIMED]
-    meta = {"jsbsim": jsbsim.__version__, "flightsim": a.flightsim, "timing": timing}
+    meta = {"jsbsim": jsbsim.__version__, "flightsim": a.flightsim, "timing": timing,
+            "atmosphere_gap": flightsim_side.atmosphere_gap(fdocs)}
     page = render(rows, fl, meta)
     with open(a.out, "w") as f:
         f.write(page)

@@ -261,7 +261,8 @@ class StateSetter:
             "cg_structural": [f["inertia/cg-x-in"] * U.IN, f["inertia/cg-y-in"] * U.IN,
                               f["inertia/cg-z-in"] * U.IN],
         }
-        st["aileron"] = 0.5 * (st["left_aileron"] - st["right_aileron"])
+        # flightsim's aileron (docs/jsbsim.md): left = -aileron, right = +aileron
+        st["aileron"] = 0.5 * (st["right_aileron"] - st["left_aileron"])
         raw = self.loads_raw()
         loads = {
             "aero": {"force": [v * U.LBF for v in raw[0:3]],

@@ -31,9 +31,10 @@ def _accelerations(f):
 
 
 def aileron(m):
-    """The antisymmetric aileron, (left - right) / 2 of JSBSim's positions (differential
-    ailerons, as the c172x's, make left and right unequal)."""
-    return 0.5 * (m.get("fcs/left-aileron-pos-rad", 0.0) - m.get("fcs/right-aileron-pos-rad", 0.0))
+    """flightsim's aileron from JSBSim's positions: (right - left) / 2, flightsim's reader
+    taking fcs/left-aileron-pos-rad = -aileron and fcs/right-aileron-pos-rad = +aileron
+    (differential ailerons, as the c172x's, make the two unequal)."""
+    return 0.5 * (m.get("fcs/right-aileron-pos-rad", 0.0) - m.get("fcs/left-aileron-pos-rad", 0.0))
 
 
 def trim_point(aircraft, altitude_ft, kcas, workdir=None, default_missing=False):
