@@ -6,7 +6,6 @@ import sys
 
 from . import fleet as fleet_mod
 from . import flightsim_side, states, trim
-from . import units as U
 
 
 def _write(doc, path):
@@ -97,6 +96,3 @@ def main(argv=None):
         from .report import report
         report(a)
     return 0
-
-
-__all__ = ["main", "U"]

@@ -16,7 +16,7 @@ Rules, in order (each aircraft gets the first that applies; the evidence is kept
 import os
 import xml.etree.ElementTree as ET
 
-from .model import aero_properties, engine_files, fleet_dir
+from .model import LoadError, Model, aero_properties, engine_files, fleet_dir
 
 ELEVATOR = ("fcs/elevator-pos-rad", "fcs/elevator-pos-deg", "fcs/mag-elevator-pos-rad",
             "fcs/mag-elevator-pos-deg")
@@ -60,13 +60,33 @@ def classify(folder):
     return dict(rec, **{"class": "airplane", "why": "engines " + ", ".join(kinds)})
 
 
-def fleet(root=None):
+def loads(name):
+    """(JSBSim's load_model accepts it, a run_ic() at the default initial condition then runs,
+    the message where one fails), with no property defaulted."""
+    try:
+        m = Model(name, default_missing=False)
+    except LoadError as e:
+        return False, False, " ".join(str(e).split())
+    try:
+        m.run_ic()
+        return True, True, ""
+    except Exception as e:  # JSBSim's own exceptions (a property nothing defines, ...)
+        return True, False, " ".join(f"{type(e).__name__}: {e}".split("\n")[0].split())
+
+
+def fleet(root=None, check_load=True):
     root = root or fleet_dir()
     rows = [classify(os.path.join(root, d)) for d in sorted(os.listdir(root))
             if os.path.isdir(os.path.join(root, d))]
+    if check_load:
+        for r in rows:
+            if r["class"] != "empty":
+                r["loads_in_jsbsim"], r["runs_ic_in_jsbsim"], r["load_message"] = loads(r["name"])
     counts = {}
     for r in rows:
         counts[r["class"]] = counts.get(r["class"], 0) + 1
     return {"folder": root, "folders": len(rows), "counts": counts,
+            "load_in_jsbsim": sum(1 for r in rows if r.get("loads_in_jsbsim")),
+            "run_ic_in_jsbsim": sum(1 for r in rows if r.get("runs_ic_in_jsbsim")),
             "fixed_wing": [r["name"] for r in rows if r["class"] in ("airplane", "glider")],
             "aircraft": rows}

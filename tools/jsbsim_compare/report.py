@@ -175,7 +175,10 @@ def render(rows, fleet, meta):
     gliders = [r for r in rows if r["class"] == "glider"]
     loaded = [r for r in rows if r.get("loads")]
     w(f"- Load in JSBSim: {len(loaded)} of the {len(rows)} fixed-wing models "
-      f"({len(airplanes)} airplanes, {len(gliders)} gliders).")
+      f"({len(airplanes)} airplanes, {len(gliders)} gliders); of all {fleet['folders']} folders, "
+      f"{fleet.get('load_in_jsbsim', 'not run')} load (`load_model`) and "
+      f"{fleet.get('run_ic_in_jsbsim', 'not run')} then run an initial condition (`run_ic` at "
+      "JSBSim's default one, no property defaulted).")
     nstates = sum(r.get("states", 0) for r in rows)
     nsettled = sum(r.get("settled", 0) for r in rows)
     w(f"- States set in JSBSim: {nstates} ({nsettled} with loads converged to "

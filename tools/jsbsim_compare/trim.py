@@ -7,7 +7,6 @@ altitude and KCAS (gamma 0, heading north, engines `<running>-1`), mixture 1, ma
 in the model; failure raises jsbsim.TrimFailureError ("Trim Failed").
 """
 
-import math
 import os
 import tempfile
 import time

@@ -226,6 +226,14 @@ def test_fleet_classification():
     assert by["X15"] == by["x24b"] == "rocket_plane"
     assert by["ah1s"] == "rotorcraft" and by["F450"] == "multirotor"
     assert by["weather-balloon"] == "lighter_than_air" and by["blank"] == "empty"
+    # every folder but `blank` loads; six need a FlightGear property at run_ic (fleet.md: L17,
+    # Pterosaur, dr1, f104, fokker100, fokker50), and the message names it
+    rec = {r["name"]: r for r in d["aircraft"]}
+    assert d["load_in_jsbsim"] == d["folders"] - 1
+    failing = sorted(n for n, r in rec.items() if r.get("loads_in_jsbsim")
+                     and not r["runs_ic_in_jsbsim"])
+    assert failing == ["L17", "Pterosaur", "dr1", "f104", "fokker100", "fokker50"]
+    assert "/sim/model/pushback/position-norm" in rec["dr1"]["load_message"]
 
 
 def test_compare_reports_the_largest_scaled_difference(analytic_doc):
