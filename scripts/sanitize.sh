@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds flightsim with AddressSanitizer + UndefinedBehaviorSanitizer (and LeakSanitizer) in
 # build-asan/ and runs the C++ and command-line tests there (the unit tests, the CLI runs of the
-# end-to-end tests, the docs examples). Not here: the Python tests (a sanitized extension does
+# end-to-end tests, the docs examples). Not here: the Python tests and the JSBSim harness's (a sanitized extension does
 # not load into an unsanitized interpreter; they run once, in the release stage) and the install
 # check (packaging, not memory).
 # Fails on any sanitizer report: every report is also written to build-asan/sanitizer-reports/
@@ -20,7 +20,7 @@ export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:exitcode=86:log_path=$report
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=87:log_path=$reports/ubsan"
 export LSAN_OPTIONS="exitcode=86:log_path=$reports/lsan"
 status=0
-ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)" -E '^(python_tests|install_consumer)$' ||
+ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)" -E '^(python_tests|jsbsim_compare_tests|install_consumer)$' ||
   status=$?
 if [ -n "$(ls -A "$reports")" ]; then
   echo "sanitize: sanitizer reports:"
