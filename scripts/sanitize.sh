@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Builds flightsim with AddressSanitizer + UndefinedBehaviorSanitizer (and LeakSanitizer) in
 # build-asan/ and runs the C++ and command-line tests there (the unit tests, the CLI runs of the
-# end-to-end tests, the docs examples). Not here: the Python tests and the JSBSim harness's (a sanitized extension does
-# not load into an unsanitized interpreter; they run once, in the release stage) and the install
-# check (packaging, not memory).
+# end-to-end tests, the docs examples). Not here: the Python tests and the JSBSim harness's (a
+# sanitized extension does not load into an unsanitized interpreter; they run once, in the
+# release stage) and the install check (packaging, not memory).
 # Fails on any sanitizer report: every report is also written to build-asan/sanitizer-reports/
 # (log_path), so a report from a CLI child process whose stderr a test captured is not missed.
 set -euo pipefail
