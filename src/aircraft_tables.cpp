@@ -91,7 +91,6 @@ Term ReadTerm(const FileReader& reader, const YamlNode& node, const std::string&
     reader.Fail(bp.line(), bp.path(),
                 "needs 1 to " + std::to_string(kMaxTableDimensions) +
                     " independent variables, got " + std::to_string(d));
-  std::size_t size = 1;
   std::string grid;
   for (std::size_t k = 0; k < d; ++k) {
     const YamlNode::Pair& p = bp_node.pairs[k];
@@ -102,10 +101,14 @@ Term ReadTerm(const FileReader& reader, const YamlNode& node, const std::string&
     axis.below = axis.above = rule;
     term.inputs[k] = static_cast<int>(std::find(kInputNames.begin(), kInputNames.end(), name) -
                                       kInputNames.begin());
-    size *= axis.breakpoints.size();
     grid += (grid.empty() ? "" : " x ") + std::to_string(axis.breakpoints.size()) + " " + name;
     term.table.axes.push_back(std::move(axis));
   }
+  const std::size_t size = GridPoints(term.table.axes);
+  if (size == 0)
+    reader.Fail(bp.line(), bp.path(),
+                "the breakpoints (" + grid + ") make more than " + std::to_string(kMaxTablePoints) +
+                    " grid points, the most a table may have");
   const KeyRule& values_rule = m.block().Rule("values");
   const std::vector<Number> values =
       ReadNumberList(reader, m.Required("values"), m.Child("values"), m.KeyLine("values"),
@@ -247,6 +250,7 @@ std::shared_ptr<const TablesAerodynamics> ReadAerodynamicTables(const FileReader
                 "needs " + std::to_string(model.lookups.size()) +
                     " distinct breakpoint sets; an aircraft evaluates at most " +
                     std::to_string(kMaxModelLookups));
+  compiler.model().IndexVariables();
   out->model = std::make_shared<const daveml::Model>(std::move(compiler.model()));
   return out;
 }

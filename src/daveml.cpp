@@ -12,7 +12,9 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <new>
 #include <sstream>
+#include <tuple>
 
 #include "xml_tree.hpp"
 
@@ -66,7 +68,7 @@ class Compiler {
                                          "' has no calculation, function or initialValue");
     EmitInputLimits();
     state_.assign(model_.variables.size(), kUnvisited);
-    for (std::size_t i = 0; i < model_.variables.size(); ++i) Visit(static_cast<int>(i), nullptr);
+    for (std::size_t i = 0; i < model_.variables.size(); ++i) Visit(static_cast<int>(i));
     for (const auto& c : root_.children)
       if (c->name == "checkData") ReadCheckData(*c);
     return std::move(model_);
@@ -112,11 +114,13 @@ class Compiler {
     return slot;
   }
 
-  // Comma- or blank-separated finite numbers (bpVals, dataTable).
-  std::vector<double> NumberList(const Element& e) const {
+  // Comma- or blank-separated finite numbers (bpVals, dataTable), every one checked; at most
+  // `keep` are kept (more cannot be used), `count` says how many there are.
+  std::vector<double> NumberList(const Element& e, std::size_t keep, std::size_t& count) const {
     std::vector<double> values;
     const std::string& text = e.text;
     std::size_t i = 0;
+    count = 0;
     while (true) {
       while (i < text.size() && std::strchr(" \t\r\n,", text[i]) != nullptr && text[i] != '\0') ++i;
       if (i >= text.size()) break;
@@ -124,13 +128,12 @@ class Compiler {
       while (j < text.size() && std::strchr(" \t\r\n,", text[j]) == nullptr) ++j;
       const std::string_view token(text.data() + i, j - i);
       const std::optional<double> x = ParseNumber(token);
+      ++count;
       if (!x)
-        Fail(e, "value " + std::to_string(values.size() + 1) + " '" + std::string(token) +
-                    "' is not a number");
+        Fail(e, "value " + std::to_string(count) + " '" + std::string(token) + "' is not a number");
       if (!std::isfinite(*x))
-        Fail(e, "value " + std::to_string(values.size() + 1) + " '" + std::string(token) +
-                    "' is not finite");
-      values.push_back(*x);
+        Fail(e, "value " + std::to_string(count) + " '" + std::string(token) + "' is not finite");
+      if (values.size() < keep) values.push_back(*x);
       i = j;
     }
     return values;
@@ -146,7 +149,10 @@ class Compiler {
     v.initial = NumberAttribute(e, "initialValue", v.initial);
     v.is_input = e.Child("isInput") != nullptr;
     v.is_output = e.Child("isOutput") != nullptr;
-    if (model_.Slot(v.id) >= 0) Fail(e, "varID '" + v.id + "' defined twice");
+    const int slot = static_cast<int>(model_.variables.size());
+    if (!model_.slot_of_id.emplace(v.id, slot).second)
+      Fail(e, "varID '" + v.id + "' defined twice");
+    model_.slot_of_name.emplace(v.name, slot);
     const double inf = std::numeric_limits<double>::infinity();
     limits_.emplace_back(NumberAttribute(e, "minValue", -inf), NumberAttribute(e, "maxValue", inf));
     if (limits_.back().first > limits_.back().second) Fail(e, "minValue above maxValue");
@@ -172,7 +178,12 @@ class Compiler {
     const Element& vals = RequiredChild(e, "bpVals");
     TableAxis axis;
     axis.name = id;
-    axis.breakpoints = NumberList(vals);
+    std::size_t count = 0;
+    axis.breakpoints = NumberList(vals, kMaxTablePoints, count);
+    if (count > kMaxTablePoints)
+      Fail(vals, "breakpointDef '" + id + "' has " + std::to_string(count) +
+                     " breakpoints, more than " + std::to_string(kMaxTablePoints) +
+                     " (the most grid points a table may have)");
     if (axis.breakpoints.size() < 2)
       Fail(vals, "breakpointDef '" + id + "' has " + std::to_string(axis.breakpoints.size()) +
                      " breakpoints, needs at least 2");
@@ -184,9 +195,10 @@ class Compiler {
     if (!breakpoints_.emplace(id, axis).second) Fail(e, "bpID '" + id + "' defined twice");
   }
 
-  // A griddedTableDef (or inline griddedTable) into a table over the function's inputs.
-  GriddedTable ReadTable(const Element& e, const Function& f,
-                         std::vector<std::string>& bp_ids) const {
+  // The axes of a griddedTableDef (or inline griddedTable) over the function's inputs, its size
+  // checked before any value is read.
+  GriddedTable ReadTableAxes(const Element& e, const Function& f,
+                             std::vector<std::string>& bp_ids) const {
     GriddedTable table;
     table.name = e.Attribute("name") ? *e.Attribute("name") : RequiredAttribute(*f.element, "name");
     const Element& refs = RequiredChild(e, "breakpointRefs");
@@ -205,14 +217,33 @@ class Compiler {
     if (table.axes.empty() || table.axes.size() > kMaxTableDimensions)
       Fail(e, "table '" + table.name + "' has " + std::to_string(table.axes.size()) +
                   " dimensions, legal 1 to " + std::to_string(kMaxTableDimensions));
-    const Element& data = RequiredChild(e, "dataTable");
-    table.values = NumberList(data);
-    std::size_t size = 1;
-    for (const TableAxis& a : table.axes) size *= a.breakpoints.size();
-    if (table.values.size() != size)
-      Fail(data, "table '" + table.name + "' has " + std::to_string(table.values.size()) +
-                     " values, its breakpoints need " + std::to_string(size));
+    if (GridPoints(table.axes) == 0)
+      Fail(e, "table '" + table.name + "' on " + GridText(table.axes) +
+                  " breakpoints has more than " + std::to_string(kMaxTablePoints) +
+                  " points, the most a table may have");
     return table;
+  }
+
+  // The dataTable of `e`, one value per point of `table`'s grid.
+  std::vector<double> ReadTableValues(const Element& e, const GriddedTable& table) const {
+    const Element& data = RequiredChild(e, "dataTable");
+    const std::size_t size = GridPoints(table.axes);
+    std::size_t count = 0;
+    std::vector<double> values = NumberList(data, size, count);
+    if (count != size)
+      Fail(data, "table '" + table.name + "' has " + std::to_string(count) +
+                     " values, its breakpoints need " + std::to_string(size));
+    return values;
+  }
+
+  // Counts `n` more numbers into the compiled model's tables and look-ups, refused at
+  // kMaxModelNumbers.
+  void Hold(const Element& e, std::size_t n) {
+    numbers_ += n;
+    if (numbers_ > kMaxModelNumbers)
+      Fail(e, "the model's tables and breakpoints would hold more than " +
+                  std::to_string(kMaxModelNumbers) +
+                  " numbers (a table its functions use on different inputs counts once per use)");
   }
 
   void ReadFunction(const Element& e) {
@@ -252,47 +283,58 @@ class Compiler {
     if (defn == nullptr) Fail(e, "functionDefn missing (simple point tables not supported)");
     if (defn->children.size() != 1) Fail(*defn, "needs exactly one table");
     const Element& t = *defn->children.front();
-    GriddedTable table;
-    std::vector<std::string> bp_ids;
+    const Element* def = &t;
     if (t.name == "griddedTableRef") {
       const std::string& id = RequiredAttribute(t, "gtID");
       const auto it = table_defs_.find(id);
       if (it == table_defs_.end()) Fail(t, "gtID '" + id + "' names no griddedTableDef");
-      table = ReadTable(*it->second, f, bp_ids);
-    } else if (t.name == "griddedTableDef" || t.name == "griddedTable") {
-      table = ReadTable(t, f, bp_ids);
-    } else {
+      def = it->second;
+    } else if (t.name != "griddedTableDef" && t.name != "griddedTable") {
       Fail(t, "DAVE-ML element not supported inside functionDefn");
     }
+    std::vector<std::string> bp_ids;
+    GriddedTable table = ReadTableAxes(*def, f, bp_ids);
     std::array<int, kMaxTableDimensions> lookups{};
     for (std::size_t k = 0; k < table.axes.size(); ++k) {
       table.axes[k].name = model_.variables[f.inputs[k]].id;
       table.axes[k].below = rules[k].first;
       table.axes[k].above = rules[k].second;
-      lookups[k] = LookupOf(f.inputs[k], f.min[k], f.max[k], table.axes[k], bp_ids[k]);
+      lookups[k] = LookupOf(e, f.inputs[k], f.min[k], f.max[k], table.axes[k], bp_ids[k]);
     }
-    model_.table_lookups.push_back(lookups);
     if (function_of_[f.output] >= 0 || pending_math_.count(f.output))
       Fail(e, "variable '" + model_.variables[f.output].id + "' defined twice");
     if (model_.variables[f.output].is_input)
       Fail(e, "input '" + model_.variables[f.output].id + "' is a function's output");
-    f.table = static_cast<int>(model_.tables.size());
-    model_.tables.push_back(std::move(table));
+    // One table per definition and look-ups: functions of the same table on the same inputs
+    // share it (one 1,000 x 1,000 table used by 3,000 functions is held once).
+    const auto [shared, added] =
+        table_of_use_.emplace(std::make_pair(def, lookups), static_cast<int>(model_.tables.size()));
+    f.table = shared->second;
+    if (added) {
+      const auto [first, read] = first_table_of_.emplace(def, f.table);
+      table.values = read ? ReadTableValues(*def, table) : model_.tables[first->second].values;
+      std::size_t numbers = table.values.size();
+      for (const TableAxis& a : table.axes) numbers += a.breakpoints.size();
+      Hold(e, numbers);
+      model_.table_lookups.push_back(lookups);
+      model_.tables.push_back(std::move(table));
+    }
     function_of_[f.output] = static_cast<int>(functions_.size());
     functions_.push_back(f);
   }
 
   // The shared location of a variable on a breakpoint set with these limits and rules.
-  int LookupOf(int slot, double min, double max, const TableAxis& axis, const std::string& bp_id) {
-    for (std::size_t i = 0; i < model_.lookups.size(); ++i) {
-      const Lookup& l = model_.lookups[i];
-      if (l.slot == slot && l.bp_id == bp_id && l.min == min && l.max == max &&
-          l.axis.below == axis.below && l.axis.above == axis.above)
-        return static_cast<int>(i);
+  int LookupOf(const Element& function, int slot, double min, double max, const TableAxis& axis,
+               const std::string& bp_id) {
+    const auto [it, added] =
+        lookup_of_.emplace(std::make_tuple(slot, bp_id, min, max, axis.below, axis.above),
+                           static_cast<int>(model_.lookups.size()));
+    if (added) {
+      Hold(function, axis.breakpoints.size());
+      model_.lookups.push_back({slot, min, max, axis, bp_id});
+      lookup_emitted_.push_back(false);
     }
-    model_.lookups.push_back({slot, min, max, axis, bp_id});
-    lookup_emitted_.push_back(false);
-    return static_cast<int>(model_.lookups.size()) - 1;
+    return it->second;
   }
 
   void Emit(Op op, int index = 0, double a = 0.0, double b = 0.0) {
@@ -320,32 +362,76 @@ class Compiler {
     }
   }
 
-  // Depth-first, so every variable's code follows the code of what it uses.
-  void Visit(int slot, const Element* user) {
+  // The variables `slot`'s definition uses, in its order, each with the element that uses it.
+  std::vector<std::pair<int, const Element*>> UsesOf(int slot) const {
+    std::vector<std::pair<int, const Element*>> uses;
+    if (const auto math = pending_math_.find(slot); math != pending_math_.end()) {
+      std::vector<const Element*> walk = {math->second};  // preorder, without recursion
+      while (!walk.empty()) {
+        const Element& e = *walk.back();
+        walk.pop_back();
+        if (e.name == "ci") {
+          uses.emplace_back(SlotOf(e, Trim(e.text)), &e);
+          continue;
+        }
+        for (auto c = e.children.rbegin(); c != e.children.rend(); ++c) walk.push_back(c->get());
+      }
+    } else if (function_of_[slot] >= 0) {
+      const Function& f = functions_[function_of_[slot]];
+      for (int in : f.inputs) uses.emplace_back(in, f.element);
+    }
+    return uses;
+  }
+
+  // Depth-first from `root`, so every variable's code follows the code of what it uses. The
+  // chain of variables being defined is a work stack, not a recursion: 2,000 variables each
+  // 100 applies deep overflowed a thread's stack.
+  void Visit(int root) {
+    struct Pending {
+      int slot;
+      std::vector<std::pair<int, const Element*>> uses;
+      std::size_t next = 0;
+    };
+    std::vector<Pending> chain;
+    const auto enter = [&](int slot, const Element* user) {
+      const Variable& v = model_.variables[slot];
+      const bool defined = pending_math_.count(slot) != 0 || function_of_[slot] >= 0;
+      if (!defined && !v.is_input && std::isnan(v.initial) && user != nullptr)
+        Fail(*user, "variable '" + v.id + "' (line " + std::to_string(v.line) +
+                        ") used before it is defined: it has no calculation, function, "
+                        "initialValue or isInput");
+      if (state_[slot] == kDone) return;
+      const Element& where = user ? *user : *variable_elements_[slot];
+      if (state_[slot] == kVisiting) Fail(where, "variable '" + v.id + "' is defined in a cycle");
+      if (chain.size() >= static_cast<std::size_t>(kMaxDependencyChain))
+        Fail(where, "dependency chain longer than " + std::to_string(kMaxDependencyChain));
+      state_[slot] = kVisiting;
+      chain.push_back({slot, UsesOf(slot)});
+    };
+    enter(root, nullptr);
+    while (!chain.empty()) {
+      Pending& p = chain.back();
+      if (p.next < p.uses.size()) {
+        const auto [slot, user] = p.uses[p.next++];
+        enter(slot, user);
+        continue;
+      }
+      const int slot = p.slot;
+      chain.pop_back();
+      EmitVariable(slot);
+      state_[slot] = kDone;
+    }
+  }
+
+  // The code of one variable, once the code of what it uses is emitted.
+  void EmitVariable(int slot) {
     const Variable& v = model_.variables[slot];
-    const auto math = pending_math_.find(slot);
-    const bool defined = math != pending_math_.end() || function_of_[slot] >= 0;
-    if (!defined && !v.is_input && std::isnan(v.initial) && user != nullptr)
-      Fail(*user, "variable '" + v.id + "' (line " + std::to_string(v.line) +
-                      ") used before it is defined: it has no calculation, function, "
-                      "initialValue or isInput");
-    if (state_[slot] == kDone) return;
-    const Element& where = user ? *user : *variable_elements_[slot];
-    if (state_[slot] == kVisiting) Fail(where, "variable '" + v.id + "' is defined in a cycle");
-    if (++visit_depth_ > kMaxDependencyChain)
-      Fail(where, "dependency chain longer than " + std::to_string(kMaxDependencyChain));
-    state_[slot] = kVisiting;
-    if (math != pending_math_.end()) {
-      CollectDependencies(*math->second);
-      current_ = math->second;
-      depth_ = 0;
+    depth_ = 0;
+    if (const auto math = pending_math_.find(slot); math != pending_math_.end()) {
       CompileExpression(*math->second->children.front());
       EmitLimitsAndStore(slot);
     } else if (function_of_[slot] >= 0) {
       const Function& f = functions_[function_of_[slot]];
-      for (int in : f.inputs) Visit(in, f.element);
-      current_ = f.element;
-      depth_ = 0;
       for (std::size_t k = 0; k < f.inputs.size(); ++k) {
         const int id = model_.table_lookups[f.table][k];
         if (!lookup_emitted_[id]) Emit(Op::kLocate, id);
@@ -354,12 +440,9 @@ class Compiler {
       Push(Op::kTable, f.table);
       EmitLimitsAndStore(slot);
     } else if (!v.is_input && !std::isnan(v.initial)) {
-      depth_ = 0;
       Push(Op::kConst, 0, v.initial);
       Emit(Op::kStore, slot);
     }
-    state_[slot] = kDone;
-    --visit_depth_;
   }
 
   void EmitLimitsAndStore(int slot) {
@@ -368,27 +451,170 @@ class Compiler {
     Emit(Op::kStore, slot);
   }
 
-  void CollectDependencies(const Element& e) {
-    if (e.name == "ci") {
-      Visit(SlotOf(e, Trim(e.text)), &e);
-      return;
+  // An apply or a piecewise being compiled: which, and how far (CompileExpression's work
+  // stack).
+  struct Node {
+    enum Kind { kPlus, kTimes, kMinus, kDivide, kLt, kGt, kPower, kAbs, kPiecewise };
+    Kind kind;
+    const Element* e;  // the apply; the piecewise
+    int done = 0;      // apply: arguments compiled so far
+    // piecewise: the child at hand and its step (1 its condition compiled, 2 its value, 3 the
+    // otherwise value), the stack depth before it, the jump over a false piece's value and the
+    // jumps to the end
+    std::size_t child = 0;
+    int step = 0;
+    int base = 0;
+    std::size_t jump = 0;
+    std::vector<std::size_t> to_end;
+    bool otherwise = false;
+  };
+
+  // Postfix code of a MathML expression, with an explicit work stack (an expression may nest
+  // kMaxElementDepth deep, on a thread's small stack).
+  void CompileExpression(const Element& top) {
+    std::vector<Node> work;
+    Start(top, work);
+    while (!work.empty()) {
+      const Element* next = Advance(work.back());
+      if (next != nullptr)
+        Start(*next, work);
+      else
+        work.pop_back();
     }
-    for (const auto& c : e.children) CollectDependencies(*c);
   }
 
-  void CompileExpression(const Element& e) {
+  // A leaf's code; a node is pushed for Advance.
+  void Start(const Element& e, std::vector<Node>& work) {
     const std::string& n = e.name;
     if (n == "ci") {
       Push(Op::kLoad, SlotOf(e, Trim(e.text)));
     } else if (n == "cn") {
       Push(Op::kConst, 0, Constant(e));
     } else if (n == "piecewise") {
-      CompilePiecewise(e);
+      work.push_back({Node::kPiecewise, &e, 0, 0, 0, depth_});
     } else if (n == "apply") {
-      CompileApply(e);
+      if (e.children.empty()) Fail(e, "empty apply");
+      const Element& op = *e.children.front();
+      const int args = static_cast<int>(e.children.size()) - 1;
+      if (!op.children.empty() && op.name != "piecewise") Fail(op, "operator with content");
+      struct Operator {
+        const char* name;
+        Node::Kind kind;
+        int min_args, max_args;
+      };
+      constexpr int kMany = std::numeric_limits<int>::max();
+      static constexpr Operator kOperators[] = {{"piecewise", Node::kPiecewise, 0, 0},
+                                                {"plus", Node::kPlus, 1, kMany},
+                                                {"times", Node::kTimes, 1, kMany},
+                                                {"minus", Node::kMinus, 1, 2},
+                                                {"divide", Node::kDivide, 2, 2},
+                                                {"lt", Node::kLt, 2, 2},
+                                                {"gt", Node::kGt, 2, 2},
+                                                {"power", Node::kPower, 2, 2},
+                                                {"abs", Node::kAbs, 1, 1}};
+      const Operator* o = std::find_if(std::begin(kOperators), std::end(kOperators),
+                                       [&](const Operator& x) { return op.name == x.name; });
+      if (o == std::end(kOperators)) Fail(op, "MathML element not supported");
+      if (args < o->min_args || args > o->max_args)
+        Fail(op, "takes " +
+                     (o->min_args == o->max_args ? std::to_string(o->min_args)
+                                                 : std::to_string(o->min_args) + " or more") +
+                     " arguments, has " + std::to_string(args));
+      if (o->kind == Node::kPiecewise)
+        work.push_back({Node::kPiecewise, &op, 0, 0, 0, depth_});
+      else
+        work.push_back({o->kind, &e});
     } else {
       Fail(e, "MathML element not supported");
     }
+  }
+
+  // The next child of `node` to compile, after the code that follows the one just compiled;
+  // nothing when the node's code is complete.
+  const Element* Advance(Node& node) {
+    if (node.kind == Node::kPiecewise) return AdvancePiecewise(node);
+    const Element& e = *node.e;
+    const int args = static_cast<int>(e.children.size()) - 1;
+    const auto arg = [&](int i) { return e.children[i + 1].get(); };
+    const int k = node.done++;
+    switch (node.kind) {
+      case Node::kPlus:
+      case Node::kTimes:
+        if (k >= 2) Binary(node.kind == Node::kPlus ? Op::kAdd : Op::kMul);
+        return k < args ? arg(k) : nullptr;
+      case Node::kMinus:
+        if (k < args) return arg(k);
+        if (args == 1)
+          Emit(Op::kNeg);
+        else
+          Binary(Op::kSub);
+        return nullptr;
+      case Node::kDivide:
+      case Node::kLt:
+      case Node::kGt:
+        if (k < 2) return arg(k);
+        Binary(node.kind == Node::kDivide ? Op::kDiv : node.kind == Node::kLt ? Op::kLt : Op::kGt);
+        return nullptr;
+      case Node::kPower:
+        if (k == 0 || (k == 1 && arg(1)->name != "cn")) return arg(k);
+        if (k == 1)
+          Emit(Op::kPowConst, 0, Constant(*arg(1)));
+        else
+          Binary(Op::kPow);
+        return nullptr;
+      case Node::kAbs:
+        if (k == 0) return arg(0);
+        Emit(Op::kAbs);
+        return nullptr;
+      case Node::kPiecewise:
+        break;
+    }
+    return nullptr;
+  }
+
+  const Element* AdvancePiecewise(Node& node) {
+    const Element& e = *node.e;
+    if (node.step == 1) {  // a piece's condition: jump over its value when false
+      node.jump = model_.code.size();
+      Emit(Op::kJumpIfFalse);
+      Grow(-1);
+      node.step = 2;
+      return e.children[node.child]->children[0].get();
+    }
+    if (node.step == 2) {  // its value: jump to the end
+      node.to_end.push_back(model_.code.size());
+      Emit(Op::kJump);
+      depth_ = node.base;
+      model_.code[node.jump].index = static_cast<int>(model_.code.size());
+    }
+    if (node.step != 0) ++node.child;
+    node.otherwise = node.otherwise || node.step == 3;
+    node.step = 0;
+    if (node.child < e.children.size()) {
+      const Element& c = *e.children[node.child];
+      if (node.otherwise) Fail(c, "element after otherwise");
+      if (c.name == "piece") {
+        if (c.children.size() != 2) Fail(c, "needs a value and a condition");
+        node.step = 1;
+        return c.children[1].get();
+      }
+      if (c.name == "otherwise") {
+        if (c.children.size() != 1) Fail(c, "needs exactly one value");
+        node.step = 3;
+        return c.children[0].get();
+      }
+      Fail(c, "MathML element not supported inside piecewise");
+    }
+    if (node.to_end.empty()) Fail(e, "needs at least one piece");
+    if (!node.otherwise) Push(Op::kConst, 0, std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t j : node.to_end) model_.code[j].index = static_cast<int>(model_.code.size());
+    depth_ = node.base + 1;
+    return nullptr;
+  }
+
+  void Binary(Op op) {
+    Emit(op);
+    Grow(-1);
   }
 
   double Constant(const Element& cn) const {
@@ -400,98 +626,6 @@ class Compiler {
     const std::optional<double> x = ParseNumber(text);
     if (!x || !std::isfinite(*x)) Fail(cn, "'" + text + "' is not a finite number");
     return *x;
-  }
-
-  void CompileApply(const Element& e) {
-    if (e.children.empty()) Fail(e, "empty apply");
-    const Element& op = *e.children.front();
-    const int args = static_cast<int>(e.children.size()) - 1;
-    auto arg = [&](int i) -> const Element& { return *e.children[i + 1]; };
-    auto need = [&](int lo, int hi) {
-      if (args < lo || args > hi)
-        Fail(op, "takes " + (lo == hi ? std::to_string(lo) : std::to_string(lo) + " or more") +
-                     " arguments, has " + std::to_string(args));
-    };
-    const std::string& n = op.name;
-    if (!op.children.empty() && n != "piecewise") Fail(op, "operator with content");
-    if (n == "piecewise") {
-      need(0, 0);
-      CompilePiecewise(op);
-      return;
-    }
-    const int many = std::numeric_limits<int>::max();
-    if (n == "plus" || n == "times") {
-      need(1, many);
-      CompileExpression(arg(0));
-      for (int i = 1; i < args; ++i) {
-        CompileExpression(arg(i));
-        Emit(n == "plus" ? Op::kAdd : Op::kMul);
-        Grow(-1);
-      }
-    } else if (n == "minus") {
-      need(1, 2);
-      CompileExpression(arg(0));
-      if (args == 1) {
-        Emit(Op::kNeg);
-      } else {
-        CompileExpression(arg(1));
-        Emit(Op::kSub);
-        Grow(-1);
-      }
-    } else if (n == "divide" || n == "lt" || n == "gt") {
-      need(2, 2);
-      CompileExpression(arg(0));
-      CompileExpression(arg(1));
-      Emit(n == "divide" ? Op::kDiv : n == "lt" ? Op::kLt : Op::kGt);
-      Grow(-1);
-    } else if (n == "power") {
-      need(2, 2);
-      CompileExpression(arg(0));
-      if (arg(1).name == "cn") {
-        Emit(Op::kPowConst, 0, Constant(arg(1)));
-      } else {
-        CompileExpression(arg(1));
-        Emit(Op::kPow);
-        Grow(-1);
-      }
-    } else if (n == "abs") {
-      need(1, 1);
-      CompileExpression(arg(0));
-      Emit(Op::kAbs);
-    } else {
-      Fail(op, "MathML element not supported");
-    }
-  }
-
-  void CompilePiecewise(const Element& e) {
-    const int base = depth_;
-    std::vector<std::size_t> to_end;
-    bool otherwise = false;
-    for (const auto& c : e.children) {
-      if (otherwise) Fail(*c, "element after otherwise");
-      if (c->name == "piece") {
-        if (c->children.size() != 2) Fail(*c, "needs a value and a condition");
-        CompileExpression(*c->children[1]);
-        const std::size_t jump = model_.code.size();
-        Emit(Op::kJumpIfFalse);
-        Grow(-1);
-        CompileExpression(*c->children[0]);
-        to_end.push_back(model_.code.size());
-        Emit(Op::kJump);
-        depth_ = base;
-        model_.code[jump].index = static_cast<int>(model_.code.size());
-      } else if (c->name == "otherwise") {
-        if (c->children.size() != 1) Fail(*c, "needs exactly one value");
-        CompileExpression(*c->children[0]);
-        otherwise = true;
-      } else {
-        Fail(*c, "MathML element not supported inside piecewise");
-      }
-    }
-    if (to_end.empty()) Fail(e, "needs at least one piece");
-    if (!otherwise) Push(Op::kConst, 0, std::numeric_limits<double>::quiet_NaN());
-    for (std::size_t j : to_end) model_.code[j].index = static_cast<int>(model_.code.size());
-    depth_ = base + 1;
   }
 
   // A signal's variable: by signalName (the variable's name) or varID.
@@ -563,16 +697,26 @@ class Compiler {
   std::vector<Function> functions_;
   std::vector<VisitState> state_;
   std::vector<bool> lookup_emitted_;  // per lookup: its kLocate is in the code
-  const Element* current_ = nullptr;
-  int depth_ = 0;        // of the evaluation stack, while compiling an expression
-  int visit_depth_ = 0;  // of Visit's recursion
+  // (variable, bpID, min, max, rules) -> its look-up
+  std::map<std::tuple<int, std::string, double, double, Extrapolation, Extrapolation>, int>
+      lookup_of_;
+  // (table definition, look-ups) -> its table; definition -> its first table (values read once)
+  std::map<std::pair<const Element*, std::array<int, kMaxTableDimensions>>, int> table_of_use_;
+  std::map<const Element*, int> first_table_of_;
+  std::size_t numbers_ = 0;  // held by the tables and look-ups so far
+  int depth_ = 0;            // of the evaluation stack, while compiling an expression
 };
 
 }  // namespace
 
 Model ParseModel(std::string_view xml, const std::string& file_name) {
-  const std::unique_ptr<Element> root = ReadTree(xml, file_name);
-  return Compiler(*root, file_name).Run();
+  try {
+    const std::unique_ptr<Element> root = ReadTree(xml, file_name);
+    return Compiler(*root, file_name).Run();
+  } catch (const std::bad_alloc&) {
+    throw InputError(file_name + ": the model (" + std::to_string(xml.size()) +
+                     " bytes of XML) does not fit in the memory left to this process");
+  }
 }
 
 Model LoadModel(const std::string& path) {

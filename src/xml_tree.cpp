@@ -5,6 +5,8 @@
 
 #include <charconv>
 #include <cstring>
+#include <exception>
+#include <new>
 
 #include "flightsim/errors.hpp"
 
@@ -20,39 +22,77 @@ struct TreeBuilder {
   XML_Parser parser = nullptr;
   std::unique_ptr<Element> root;
   std::vector<Element*> open;
-  bool too_deep = false;
-  int too_deep_line = 0;
+  std::size_t elements = 0;
+  std::string refusal;  // why the parser was stopped, with refusal_line
+  int refusal_line = 0;
+  std::exception_ptr error;  // an exception caught in a callback (nothing throws through expat)
 };
+
+void Stop(TreeBuilder* b, std::string what) {
+  b->refusal = std::move(what);
+  b->refusal_line = static_cast<int>(XML_GetCurrentLineNumber(b->parser));
+  XML_StopParser(b->parser, XML_FALSE);
+}
 
 void XMLCALL OnStart(void* data, const char* name, const char** attributes) {
   auto* b = static_cast<TreeBuilder*>(data);
-  if (static_cast<int>(b->open.size()) >= kMaxElementDepth) {
-    b->too_deep = true;
-    b->too_deep_line = static_cast<int>(XML_GetCurrentLineNumber(b->parser));
+  if (static_cast<int>(b->open.size()) >= kMaxElementDepth)
+    return Stop(b, "elements nested deeper than " + std::to_string(kMaxElementDepth));
+  if (++b->elements > kMaxElements)
+    return Stop(b, "more than " + std::to_string(kMaxElements) + " elements");
+  try {
+    auto e = std::make_unique<Element>();
+    e->name = LocalName(name);
+    e->line = static_cast<int>(XML_GetCurrentLineNumber(b->parser));
+    for (int i = 0; attributes[i] != nullptr; i += 2)
+      e->attributes.emplace_back(LocalName(attributes[i]), attributes[i + 1]);
+    Element* raw = e.get();
+    if (b->open.empty())
+      b->root = std::move(e);
+    else
+      b->open.back()->children.push_back(std::move(e));
+    b->open.push_back(raw);
+  } catch (...) {
+    b->error = std::current_exception();
     XML_StopParser(b->parser, XML_FALSE);
-    return;
   }
-  auto e = std::make_unique<Element>();
-  e->name = LocalName(name);
-  e->line = static_cast<int>(XML_GetCurrentLineNumber(b->parser));
-  for (int i = 0; attributes[i] != nullptr; i += 2)
-    e->attributes.emplace_back(LocalName(attributes[i]), attributes[i + 1]);
-  Element* raw = e.get();
-  if (b->open.empty())
-    b->root = std::move(e);
-  else
-    b->open.back()->children.push_back(std::move(e));
-  b->open.push_back(raw);
 }
 
-void XMLCALL OnEnd(void* data, const char*) { static_cast<TreeBuilder*>(data)->open.pop_back(); }
+// expat may still report the end of an element whose start stopped the parser: nothing to close.
+void XMLCALL OnEnd(void* data, const char*) {
+  auto* b = static_cast<TreeBuilder*>(data);
+  if (b->refusal.empty() && !b->error) b->open.pop_back();
+}
 
 void XMLCALL OnText(void* data, const char* text, int length) {
   auto* b = static_cast<TreeBuilder*>(data);
-  if (!b->open.empty()) b->open.back()->text.append(text, static_cast<std::size_t>(length));
+  if (b->open.empty()) return;
+  try {
+    b->open.back()->text.append(text, static_cast<std::size_t>(length));
+  } catch (...) {
+    b->error = std::current_exception();
+    XML_StopParser(b->parser, XML_FALSE);
+  }
+}
+
+// Any <!ENTITY> of the internal subset, general or parameter, internal or external: refused
+// before it can be referenced (expat calls this at the end of the declaration).
+void XMLCALL OnEntityDeclaration(void* data, const char*, int, const char*, int, const char*,
+                                 const char*, const char*, const char*) {
+  Stop(static_cast<TreeBuilder*>(data), "entity declarations are not read");
 }
 
 }  // namespace
+
+Element::~Element() {
+  std::vector<std::unique_ptr<Element>> pending = std::move(children);
+  while (!pending.empty()) {
+    std::unique_ptr<Element> e = std::move(pending.back());
+    pending.pop_back();
+    for (std::unique_ptr<Element>& c : e->children) pending.push_back(std::move(c));
+    e->children.clear();
+  }  // each element is freed with no children left
+}
 
 std::unique_ptr<Element> ReadTree(std::string_view xml, const std::string& file) {
   if (xml.size() > kMaxFileBytes)
@@ -65,10 +105,13 @@ std::unique_ptr<Element> ReadTree(std::string_view xml, const std::string& file)
   XML_SetUserData(b.parser, &b);
   XML_SetElementHandler(b.parser, OnStart, OnEnd);
   XML_SetCharacterDataHandler(b.parser, OnText);
+  XML_SetEntityDeclHandler(b.parser, OnEntityDeclaration);
   const XML_Status status = XML_Parse(b.parser, xml.data(), static_cast<int>(xml.size()), 1);
-  if (b.too_deep)
-    throw InputError(file + ":" + std::to_string(b.too_deep_line) +
-                     ": elements nested deeper than " + std::to_string(kMaxElementDepth));
+  if (b.error) std::rethrow_exception(b.error);  // std::bad_alloc: the caller names what
+  if (status != XML_STATUS_OK && XML_GetErrorCode(b.parser) == XML_ERROR_NO_MEMORY)
+    throw std::bad_alloc();
+  if (!b.refusal.empty())
+    throw InputError(file + ":" + std::to_string(b.refusal_line) + ": " + b.refusal);
   if (status != XML_STATUS_OK)
     throw InputError(file + ":" + std::to_string(XML_GetCurrentLineNumber(b.parser)) +
                      ": not well-formed XML: " + XML_ErrorString(XML_GetErrorCode(b.parser)));

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -18,8 +19,17 @@
 
 namespace flightsim::daveml {
 
+// The most numbers a compiled model's tables and look-ups hold (64 MiB): values and breakpoints,
+// a table counted once per distinct use (functions of one table on the same inputs share it; on
+// other inputs each holds a copy). A single table has at most kMaxTablePoints points
+// (tables.hpp); the F-16's aerodynamics holds about 9,000 numbers.
+inline constexpr std::size_t kMaxModelNumbers = std::size_t{1} << 23;
+
 // Reads and compiles a .dml file. InputError "FILE:LINE: element: what" on anything it does not
-// support or that is wrong (units, cycles, undefined variables, table sizes, breakpoints, values).
+// support or that is wrong (units, cycles, undefined variables, table sizes, breakpoints, values)
+// or past a limit (the XML tree's in src/xml_tree.hpp, kMaxTablePoints, kMaxModelNumbers, a
+// dependency chain of 2,000 variables); "FILE: ..." when the model does not fit in memory. No
+// step recurses as deep as the file nests, so any file is safe on a thread's small stack.
 Model LoadModel(const std::string& path);
 // The same from text in memory; file_name is for messages.
 Model ParseModel(std::string_view xml, const std::string& file_name);

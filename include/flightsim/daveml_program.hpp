@@ -11,6 +11,7 @@
 #include <limits>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "flightsim/tables.hpp"
@@ -90,17 +91,37 @@ struct Model {
   int stack_depth = 0;            // the most values the program holds at once
   std::vector<StaticShot> shots;
 
-  // The slot of the variable with this varID, or -1.
-  int Slot(std::string_view var_id) const {
-    for (std::size_t i = 0; i < variables.size(); ++i)
-      if (variables[i].id == var_id) return static_cast<int>(i);
-    return -1;
+  // varID -> slot and name -> slot (the first variable of that name), built once the variables
+  // are final (IndexVariables; the reader does it), so that Slot and SlotNamed are hash look-ups
+  // on a model of 200,000 variables. A Model whose index does not cover its variables (built by
+  // hand) is searched in order.
+  std::unordered_map<std::string, int> slot_of_id;
+  std::unordered_map<std::string, int> slot_of_name;
+
+  void IndexVariables() {
+    slot_of_id.clear();
+    slot_of_name.clear();
+    for (std::size_t i = 0; i < variables.size(); ++i) {
+      slot_of_id.emplace(variables[i].id, static_cast<int>(i));
+      slot_of_name.emplace(variables[i].name, static_cast<int>(i));
+    }
   }
+
+  // The slot of the variable with this varID, or -1.
+  int Slot(std::string_view var_id) const { return Find(var_id, slot_of_id, &Variable::id); }
   // The slot of the variable with this name (the AIAA standard name, e.g. "angleOfAttack", as
   // check-cases' signalName use), or -1.
-  int SlotNamed(std::string_view name) const {
+  int SlotNamed(std::string_view name) const { return Find(name, slot_of_name, &Variable::name); }
+
+ private:
+  int Find(std::string_view key, const std::unordered_map<std::string, int>& index,
+           std::string Variable::*field) const {
+    if (!variables.empty() && slot_of_id.size() == variables.size()) {
+      const auto it = index.find(std::string(key));
+      return it == index.end() ? -1 : it->second;
+    }
     for (std::size_t i = 0; i < variables.size(); ++i)
-      if (variables[i].name == name) return static_cast<int>(i);
+      if (variables[i].*field == key) return static_cast<int>(i);
     return -1;
   }
 };

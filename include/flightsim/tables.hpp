@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -14,6 +15,10 @@
 namespace flightsim {
 
 inline constexpr int kMaxTableDimensions = 4;
+// The most grid points a table may have (4,194,304, 32 MiB of values; the F-16's largest has
+// 1,140): a table's size is checked against it, product by product, before it is used, so four
+// axes of 65,536 breakpoints (2^64 points) cannot wrap to 0.
+inline constexpr std::size_t kMaxTablePoints = std::size_t{1} << 22;
 
 // What a table does when an independent variable leaves its breakpoints on one side.
 enum class Extrapolation {
@@ -36,13 +41,32 @@ struct GriddedTable {
   std::vector<double> values;
 };
 
+// The grid points of these axes of at least 2 breakpoints each (the product of their counts), or
+// 0 when it is above kMaxTablePoints (never computed past it, so it does not wrap).
+inline std::size_t GridPoints(const std::vector<TableAxis>& axes) {
+  std::size_t size = 1;
+  for (const TableAxis& axis : axes) {
+    const std::size_t n = axis.breakpoints.size();
+    if (n != 0 && size > kMaxTablePoints / n) return 0;
+    size *= n;
+  }
+  return size <= kMaxTablePoints ? size : 0;
+}
+
+// "3 x 4 x 65536": the breakpoint counts of the axes, for messages.
+inline std::string GridText(const std::vector<TableAxis>& axes) {
+  std::string s;
+  for (const TableAxis& axis : axes)
+    s += (s.empty() ? "" : " x ") + std::to_string(axis.breakpoints.size());
+  return s;
+}
+
 // Why the table cannot be evaluated (empty when it can): dimension, breakpoints, size, values.
 inline std::string TableProblem(const GriddedTable& table) {
   const std::size_t d = table.axes.size();
   if (d < 1 || d > kMaxTableDimensions)
     return "has " + std::to_string(d) + " independent variables, legal 1 to " +
            std::to_string(kMaxTableDimensions);
-  std::size_t size = 1;
   for (const TableAxis& axis : table.axes) {
     const std::vector<double>& b = axis.breakpoints;
     if (b.size() < 2)
@@ -55,8 +79,11 @@ inline std::string TableProblem(const GriddedTable& table) {
         return "axis '" + axis.name + "' breakpoints not strictly increasing (" +
                FormatNumber(b[i]) + " after " + FormatNumber(b[i - 1]) + ")";
     }
-    size *= b.size();
   }
+  const std::size_t size = GridPoints(table.axes);
+  if (size == 0)
+    return "has " + GridText(table.axes) + " breakpoints, more than " +
+           std::to_string(kMaxTablePoints) + " grid points";
   if (table.values.size() != size)
     return "has " + std::to_string(table.values.size()) + " values, its breakpoints need " +
            std::to_string(size);
