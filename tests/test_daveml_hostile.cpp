@@ -73,29 +73,35 @@ void OnSmallStack(std::size_t stack_bytes, const std::function<void()>& f) {
 
 constexpr std::size_t kSmallStack = 256 * 1024;
 
-// x0 an input; x_i = x_{i-1} + 1 + 1 + ... (`depth` applies nested, each adding 1).
+// x_i = x_{i+1} + 1 + 1 + ... (`depth` applies nested, each adding 1), the last an input: the
+// first variable's definition needs every other one, in the file's reverse order.
 std::string DeepChain(int variables, int depth) {
-  std::string body = Variable("x0", "<isInput/>");
-  for (int i = 1; i < variables; ++i) {
-    std::string math = "<ci>x" + std::to_string(i - 1) + "</ci>";
+  std::string body;
+  for (int i = 0; i + 1 < variables; ++i) {
+    std::string math = "<ci>x" + std::to_string(i + 1) + "</ci>";
     for (int d = 0; d < depth; ++d) math = "<apply><plus/>" + math + "<cn>1</cn></apply>";
     body +=
         Variable("x" + std::to_string(i), "<calculation><math>" + math + "</math></calculation>");
   }
-  return Dave(body);
+  return Dave(body + Variable("x" + std::to_string(variables - 1), "<isInput/>"));
 }
 
 TEST(DavemlHostile, TwoThousandVariablesEachAHundredAppliesDeepCompileOnASmallStack) {
   // The issue's model: inside the element-depth (200) and dependency-chain (2000) limits, it
-  // overflowed the 8 MiB main stack (a recursion per variable and per apply); now a work stack.
+  // overflowed the 8 MiB main stack (a recursion per variable of the chain and per apply); now
+  // work stacks.
   const std::string xml = DeepChain(2000, 100);
   daveml::Model m;
   OnSmallStack(kSmallStack, [&] { m = daveml::ParseModel(xml, "deep.dml"); });
   daveml::Workspace<double> w(m);
-  w.slots[m.Slot("x0")] = 0.5;
+  w.slots[m.Slot("x1999")] = 0.5;
   daveml::Evaluate(m, w);
-  // Each variable adds 100 ones: x1999 = 0.5 + 1999 * 100, exact in binary.
-  EXPECT_EQ(w.slots[m.Slot("x1999")], 0.5 + 1999 * 100);
+  // Each variable adds 100 ones: x0 = 0.5 + 1999 * 100, exact in binary.
+  EXPECT_EQ(w.slots[m.Slot("x0")], 0.5 + 1999 * 100);
+  // One more variable is past the chain limit, refused at the use that passes it (the ci of
+  // x2000 in x1999, on line 3 + 1999).
+  EXPECT_EQ(InputErrorOf([] { daveml::ParseModel(DeepChain(2001, 1), "long.dml"); }),
+            "long.dml:2002: ci: dependency chain longer than 2000");
 }
 
 TEST(DavemlHostile, ExpressionsNestedToTheDepthLimitCompileOnASmallStack) {
@@ -214,24 +220,30 @@ TEST(DavemlHostile, AYamlTableGridPastTheLimitIsRefusedAtItsBreakpoints) {
 }
 
 TEST(DavemlHostile, TwoHundredThousandVariablesLoadWithHashedLookUps) {
-  // The issue's 14 MB file: 200,000 variableDefs. The look-up by varID was a scan of the
-  // variables (125 s in all); now a hash map built at load (about a second; no time asserted).
-  // v_i = v_{i/2} + 1, so v_i = v0 + floor(log2 i) + 1 and no dependency chain is long.
-  std::string body = Variable("v0", "<isInput/>");
-  for (int i = 1; i < 200000; ++i)
+  // The issue's 14 MB file: 200,000 variableDefs. The look-up by varID (each new varID checked
+  // against the earlier ones, each ci resolved) was a scan of the variables: 125 s; now a hash
+  // map built at load (about a second; no time asserted). 180,000 constants, then 20,000
+  // calculations w_i = w_{i/2} + 1 (w_0 the input): w_i = w_0 + floor(log2 i) + 1, and no
+  // dependency chain is long.
+  std::string body = Variable("w0", "<isInput/>");
+  for (int i = 1; i < 180000; ++i)
     body += "<variableDef name=\"n" + std::to_string(i) + "\" varID=\"v" + std::to_string(i) +
-            "\" units=\"nd\"><calculation><math><apply><plus/><ci>v" + std::to_string(i / 2) +
+            "\" units=\"nd\" initialValue=\"" + std::to_string(i) + "\"/>\n";
+  for (int i = 1; i < 20001; ++i)
+    body += "<variableDef name=\"w" + std::to_string(i) + "\" varID=\"w" + std::to_string(i) +
+            "\" units=\"nd\"><calculation><math><apply><plus/><ci>w" + std::to_string(i / 2) +
             "</ci><cn>1</cn></apply></math></calculation></variableDef>\n";
   const daveml::Model m = daveml::ParseModel(Dave(body), "many.dml");
   ASSERT_EQ(m.variables.size(), 200000u);
   EXPECT_EQ(m.slot_of_id.size(), m.variables.size());  // every varID in the index
-  EXPECT_EQ(m.Slot("v199999"), 199999);
+  EXPECT_EQ(m.Slot("v179999"), 179999);
   EXPECT_EQ(m.SlotNamed("n123456"), 123456);
   EXPECT_EQ(m.Slot("nosuch"), -1);
   daveml::Workspace<double> w(m);
-  w.slots[0] = 0.0;
+  w.slots[m.Slot("w0")] = 0.0;
   daveml::Evaluate(m, w);
-  EXPECT_EQ(w.slots[199999], 18.0);  // 2^17 <= 199999 < 2^18
+  EXPECT_EQ(w.slots[m.Slot("v123456")], 123456.0);
+  EXPECT_EQ(w.slots[m.Slot("w20000")], 15.0);  // 2^14 <= 20000 < 2^15
 }
 
 TEST(DavemlHostile, EntityDeclarationsAreRefusedAndAnExternalDtdIsNeverRead) {
@@ -309,7 +321,7 @@ TEST(DavemlHostile, MoreThanAMillionElementsAreRefused) {
   body.reserve(5 * 1100000);
   for (int i = 0; i < 1100000; ++i) body += "<a/>\n";
   EXPECT_EQ(InputErrorOf([&] { daveml::ParseModel(Dave(body), "many.dml"); }),
-            "many.dml:1048577: more than 1048576 elements");
+            "many.dml:1048578: more than 1048576 elements");  // the root is the first
 }
 
 #if defined(__SANITIZE_ADDRESS__)
