@@ -22,7 +22,7 @@ namespace flightsim::daveml {
 // The most numbers a compiled model's tables and look-ups hold (64 MiB): values and breakpoints,
 // a table counted once per distinct use (functions of one table on the same inputs share it; on
 // other inputs each holds a copy). A single table has at most kMaxTablePoints points
-// (tables.hpp); the F-16's aerodynamics holds about 9,000 numbers.
+// (tables.hpp); the F-16's aerodynamics holds 1,043 numbers.
 inline constexpr std::size_t kMaxModelNumbers = std::size_t{1} << 23;
 
 // Reads and compiles a .dml file. InputError "FILE:LINE: element: what" on anything it does not

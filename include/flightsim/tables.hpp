@@ -16,7 +16,7 @@ namespace flightsim {
 
 inline constexpr int kMaxTableDimensions = 4;
 // The most grid points a table may have (4,194,304, 32 MiB of values; the F-16's largest has
-// 1,140): a table's size is checked against it, product by product, before it is used, so four
+// 84): a table's size is checked against it, product by product, before it is used, so four
 // axes of 65,536 breakpoints (2^64 points) cannot wrap to 0.
 inline constexpr std::size_t kMaxTablePoints = std::size_t{1} << 22;
 
