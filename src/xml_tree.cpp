@@ -23,13 +23,15 @@ struct TreeBuilder {
   std::unique_ptr<Element> root;
   std::vector<Element*> open;
   std::size_t elements = 0;
-  std::string refusal;  // why the parser was stopped, with refusal_line
+  // Why a callback stopped the parser, and where (set without allocating: nothing may throw
+  // through expat).
+  enum class Refusal { kNone, kTooDeep, kTooMany, kEntity } refusal = Refusal::kNone;
   int refusal_line = 0;
   std::exception_ptr error;  // an exception caught in a callback (nothing throws through expat)
 };
 
-void Stop(TreeBuilder* b, std::string what) {
-  b->refusal = std::move(what);
+void Stop(TreeBuilder* b, TreeBuilder::Refusal why) {
+  b->refusal = why;
   b->refusal_line = static_cast<int>(XML_GetCurrentLineNumber(b->parser));
   XML_StopParser(b->parser, XML_FALSE);
 }
@@ -37,9 +39,8 @@ void Stop(TreeBuilder* b, std::string what) {
 void XMLCALL OnStart(void* data, const char* name, const char** attributes) {
   auto* b = static_cast<TreeBuilder*>(data);
   if (static_cast<int>(b->open.size()) >= kMaxElementDepth)
-    return Stop(b, "elements nested deeper than " + std::to_string(kMaxElementDepth));
-  if (++b->elements > kMaxElements)
-    return Stop(b, "more than " + std::to_string(kMaxElements) + " elements");
+    return Stop(b, TreeBuilder::Refusal::kTooDeep);
+  if (++b->elements > kMaxElements) return Stop(b, TreeBuilder::Refusal::kTooMany);
   try {
     auto e = std::make_unique<Element>();
     e->name = LocalName(name);
@@ -61,7 +62,7 @@ void XMLCALL OnStart(void* data, const char* name, const char** attributes) {
 // expat may still report the end of an element whose start stopped the parser: nothing to close.
 void XMLCALL OnEnd(void* data, const char*) {
   auto* b = static_cast<TreeBuilder*>(data);
-  if (b->refusal.empty() && !b->error) b->open.pop_back();
+  if (b->refusal == TreeBuilder::Refusal::kNone && !b->error) b->open.pop_back();
 }
 
 void XMLCALL OnText(void* data, const char* text, int length) {
@@ -79,7 +80,7 @@ void XMLCALL OnText(void* data, const char* text, int length) {
 // before it can be referenced (expat calls this at the end of the declaration).
 void XMLCALL OnEntityDeclaration(void* data, const char*, int, const char*, int, const char*,
                                  const char*, const char*, const char*) {
-  Stop(static_cast<TreeBuilder*>(data), "entity declarations are not read");
+  Stop(static_cast<TreeBuilder*>(data), TreeBuilder::Refusal::kEntity);
 }
 
 }  // namespace
@@ -110,8 +111,17 @@ std::unique_ptr<Element> ReadTree(std::string_view xml, const std::string& file)
   if (b.error) std::rethrow_exception(b.error);  // std::bad_alloc: the caller names what
   if (status != XML_STATUS_OK && XML_GetErrorCode(b.parser) == XML_ERROR_NO_MEMORY)
     throw std::bad_alloc();
-  if (!b.refusal.empty())
-    throw InputError(file + ":" + std::to_string(b.refusal_line) + ": " + b.refusal);
+  const std::string where = file + ":" + std::to_string(b.refusal_line) + ": ";
+  switch (b.refusal) {
+    case TreeBuilder::Refusal::kTooDeep:
+      throw InputError(where + "elements nested deeper than " + std::to_string(kMaxElementDepth));
+    case TreeBuilder::Refusal::kTooMany:
+      throw InputError(where + "more than " + std::to_string(kMaxElements) + " elements");
+    case TreeBuilder::Refusal::kEntity:
+      throw InputError(where + "entity declarations are not read");
+    case TreeBuilder::Refusal::kNone:
+      break;
+  }
   if (status != XML_STATUS_OK)
     throw InputError(file + ":" + std::to_string(XML_GetCurrentLineNumber(b.parser)) +
                      ": not well-formed XML: " + XML_ErrorString(XML_GetErrorCode(b.parser)));
