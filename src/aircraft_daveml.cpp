@@ -45,6 +45,7 @@ std::shared_ptr<const daveml::Model> LoadReferenced(const FileReader& reader, co
                       std::to_string(kMaxModelLookups) + " and " + std::to_string(kMaxModelStack));
     }
     ac.daveml_files.push_back(path.string());
+    ac.files_read.push_back(path.string());
     return model;
   } catch (const InputError& e) {
     if (std::string_view(e.what()).rfind(reader.file(), 0) == 0) throw;  // our own message

@@ -5,6 +5,7 @@
 
 #include "aircraft_read.hpp"
 #include "flightsim/errors.hpp"
+#include "input_file.hpp"
 #include "yaml_reader.hpp"
 
 namespace flightsim {
@@ -28,9 +29,11 @@ LoadedAircraft ParseAircraft(const std::string& text, const std::string& file_na
 }
 
 LoadedAircraft LoadAircraft(const std::string& path) {
-  const std::string text =
-      detail::ReadBoundedFile(path, "aircraft file", "an aircraft file is a few kB of YAML");
-  return ParseAircraft(text, path);
+  const std::string text = detail::ReadInputFile(
+      path, {"aircraft file", "an", detail::kMaxYamlFileBytes, "an aircraft is a few kB of YAML"});
+  LoadedAircraft loaded = ParseAircraft(text, path);
+  loaded.aircraft.files_read.insert(loaded.aircraft.files_read.begin(), path);
+  return loaded;
 }
 
 }  // namespace flightsim

@@ -2,18 +2,14 @@
 // checked and compiled into the flat program.
 #include "flightsim/daveml.hpp"
 
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <charconv>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <memory>
-#include <sstream>
 
+#include "input_file.hpp"
 #include "xml_tree.hpp"
 
 namespace flightsim::daveml {
@@ -576,16 +572,9 @@ Model ParseModel(std::string_view xml, const std::string& file_name) {
 }
 
 Model LoadModel(const std::string& path) {
-  struct stat st {};
-  if (stat(path.c_str(), &st) != 0)
-    throw InputError(path + ": cannot read the DAVE-ML file: " + std::strerror(errno));
-  if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, expected a DAVE-ML file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read the DAVE-ML file: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read the DAVE-ML file");
-  return ParseModel(text.str(), path);
+  return ParseModel(detail::ReadInputFile(path, {"DAVE-ML file", "a", xml::kMaxFileBytes,
+                                                 "the F-16's largest model is 0.2 MB"}),
+                    path);
 }
 
 }  // namespace flightsim::daveml

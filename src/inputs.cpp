@@ -1,6 +1,6 @@
 // The CSV reader of input histories (what the sim command reads). The text is fed in chunks
 // and parsed line by line, so memory is bounded by the rows kept (kMaxInputRows), never by
-// the size of the source: an endless one (/dev/zero, a FIFO) stops at a cap.
+// the size of the file (read by input_file.hpp's reader: a regular file, up to its cap).
 #include "flightsim/inputs.hpp"
 
 #include <algorithm>
@@ -10,15 +10,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
-#include <memory>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <vector>
 
 #include "flightsim/errors.hpp"
 #include "flightsim/number_text.hpp"
+#include "input_file.hpp"
 
 namespace flightsim {
 namespace {
@@ -237,20 +235,11 @@ InputHistory ParseInputHistory(std::string_view text, const std::string& file_na
 }
 
 InputHistory LoadInputHistory(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path + ": is a directory, expected an inputs CSV file");
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"),
-                                                          &std::fclose);
-  if (!f) throw InputError(path + ": cannot open the inputs file: " + std::strerror(errno));
-  // Read errors are reported as such, not taken for the end of the file.
   InputsCsvParser parser(path);
-  char buffer[65536];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f.get())) > 0) parser.Feed({buffer, n});
-  const int err = errno;
-  if (std::ferror(f.get()) != 0)
-    throw InputError(path + ": cannot read the inputs file: " + std::strerror(err));
+  const std::string rows =
+      std::to_string(kMaxInputRows) + " rows of eight numbers at full precision fit";
+  detail::ReadInputFileChunks(path, {"inputs CSV file", "an", kMaxInputsFileBytes, rows.c_str()},
+                              [&](std::string_view chunk) { parser.Feed(chunk); });
   return parser.Finish();
 }
 

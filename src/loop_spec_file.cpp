@@ -7,7 +7,9 @@
 
 #include "aircraft_tree.hpp"
 #include "flightsim/errors.hpp"
+#include "flightsim/format.hpp"
 #include "flightsim/loop_spec.hpp"
+#include "input_file.hpp"
 #include "yaml_reader.hpp"
 
 namespace flightsim {
@@ -43,15 +45,32 @@ const BlockSchema& FeedbackSchema() {
 
 const BlockSchema& ElementSchema() {
   static const NumberCheck gain = Within(-kMaxLoopGain, kMaxLoopGain);
-  static const BlockSchema s{
-      "controller[]",
-      {{"control", KeyKind::kString, true},
-       {"feedback", KeyKind::kString, true},
-       {"kp", KeyKind::kNumber, false, "0", {gain}, "per unit of error"},
-       {"ki", KeyKind::kNumber, false, "0", {gain}, "per unit of error s"},
-       {"kd", KeyKind::kNumber, false, "0", {gain}, "s per unit of error"},
-       {"derivative_filter", KeyKind::kNumber, false, "0.01", {Within(0, 1e4, true)}, "s"}}};
+  static const BlockSchema s{"controller[]",
+                             {{"control", KeyKind::kString, true},
+                              {"feedback", KeyKind::kString, true},
+                              {"kp", KeyKind::kNumber, false, "0", {gain}, "per unit of error"},
+                              {"ki", KeyKind::kNumber, false, "0", {gain}, "per unit of error s"},
+                              {"kd", KeyKind::kNumber, false, "0", {gain}, "s per unit of error"},
+                              {"derivative_filter",
+                               KeyKind::kNumber,
+                               false,
+                               "0.01",
+                               {Within(kMinSpecTimeConstant, 1e4)},
+                               "s"}}};
   return s;
+}
+
+// A lag or a washout: 0 (none), or no shorter than kMinSpecTimeConstant (the schema has checked
+// [0, 1e4]).
+double TimeConstant(const FileReader& reader, const MapReader& map, const std::string& key) {
+  const std::optional<detail::Number> n = map.OptionalNumber(key);
+  if (!n) return 0;
+  if (n->value > 0 && n->value < kMinSpecTimeConstant)
+    reader.Fail(map.KeyLine(key), map.Child(key),
+                "must be 0 (none) or in [" + FormatNumber(kMinSpecTimeConstant) +
+                    ", 10000] s, got " + FormatNumber(n->value) +
+                    " (a shorter time constant is no dynamics, and makes the loop stiff)");
+  return n->value;
 }
 
 // The items of a list key as (string, line), each checked against `legal` (empty: any name)
@@ -112,6 +131,11 @@ LoopSpec ParseLoopSpec(const std::string& text, const std::string& file_name) {
     reader.Fail(
         root.KeyLine("feedback"), "feedback",
         "expected a non-empty list of {name, gains, lag}, got " + detail::Describe(feedback));
+  if (feedback.items.size() > static_cast<std::size_t>(kMaxSpecFeedback))
+    reader.Fail(root.KeyLine("feedback"), "feedback",
+                std::to_string(feedback.items.size()) + " rows, more than " +
+                    std::to_string(kMaxSpecFeedback) +
+                    ", the cap of a spec (a flight-control loop has a handful)");
   BlockSchema gains_schema{"feedback[].gains", {}};
   for (const std::string& y : spec.outputs)
     gains_schema.keys.push_back(
@@ -133,8 +157,8 @@ LoopSpec ParseLoopSpec(const std::string& text, const std::string& file_name) {
     if (row.gains.empty())
       reader.Fail(f.KeyLine("gains"), f.Child("gains"),
                   "needs at least one output with its gain (outputs: the list of `outputs`)");
-    if (const std::optional<detail::Number> lag = f.OptionalNumber("lag")) row.lag = lag->value;
-    if (const std::optional<detail::Number> w = f.OptionalNumber("washout")) row.washout = w->value;
+    row.lag = TimeConstant(reader, f, "lag");
+    row.washout = TimeConstant(reader, f, "washout");
     spec.feedback.push_back(row);
   }
 
@@ -193,7 +217,12 @@ LoopSpec ParseLoopSpec(const std::string& text, const std::string& file_name) {
 }
 
 LoopSpec LoadLoopSpec(const std::string& path) {
-  return ParseLoopSpec(detail::ReadBoundedFile(path, "loop spec file", "a loop spec"), path);
+  LoopSpec spec =
+      ParseLoopSpec(detail::ReadInputFile(path, {"loop spec file", "a", detail::kMaxYamlFileBytes,
+                                                 "a loop spec is a few kB of YAML"}),
+                    path);
+  spec.files_read = {path};
+  return spec;
 }
 
 }  // namespace flightsim

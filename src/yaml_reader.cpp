@@ -8,10 +8,7 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <map>
 #include <sstream>
 
@@ -274,31 +271,6 @@ class TreeBuilder : public YAML::EventHandler {
 };
 
 }  // namespace
-
-std::string ReadBoundedFile(const std::string& path, const std::string& kind,
-                            const std::string& hint) {
-  auto fail = [&](const std::string& why) {
-    throw InputError("cannot read " + kind + " '" + path + "': " + why);
-  };
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) fail("is a directory");
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) fail(std::strerror(errno));
-  // Read errors are reported as such (an iostream `<< rdbuf()` turns them into an empty file).
-  std::string text;
-  char buffer[65536];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0 && text.size() <= kMaxYamlFileBytes) {
-    text.append(buffer, n);
-  }
-  const int err = errno;
-  const bool read_error = std::ferror(f) != 0;
-  std::fclose(f);
-  if (read_error) fail(std::strerror(err));
-  if (text.size() > kMaxYamlFileBytes)
-    fail("larger than " + std::to_string(kMaxYamlFileBytes >> 20) + " MiB; " + hint);
-  return text;
-}
 
 YamlDocument ReadYaml(const std::string& text, const std::string& file_name) {
   CheckCharacters(text, file_name);

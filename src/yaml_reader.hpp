@@ -47,12 +47,8 @@ struct YamlDocument {
   int second_document_line = 0;    // line of the second document's root, where there is one
 };
 
-// The bytes of the file at `path`, at most kMaxYamlFileBytes: InputError "cannot read KIND
-// 'PATH': why" for a directory, an unreadable file or a read error, and "... larger than 16 MiB;
-// HINT" past the cap (an endless source, /dev/zero or a pipe, is cut off, not read into memory).
+// The cap of a YAML file (an aircraft file, a loop spec), for input_file.hpp's reader.
 inline constexpr std::size_t kMaxYamlFileBytes = std::size_t{16} << 20;  // 16 MiB
-std::string ReadBoundedFile(const std::string& path, const std::string& kind,
-                            const std::string& hint);
 
 // Reads `text`; `file_name` starts every message. Throws InputError.
 YamlDocument ReadYaml(const std::string& text, const std::string& file_name);

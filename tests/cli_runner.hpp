@@ -38,12 +38,19 @@ inline std::string Replace(std::string text, const std::string& from, const std:
 }
 
 // `args` is passed to the shell after the executable; stdout and stderr go to temporary files.
-inline CliResult RunCli(const std::string& args) {
+// `timeout_seconds` > 0: the run is killed after that long (timeout(1); status 124), so a test
+// of what might hang cannot; `directory`: the working directory of the run (default: the
+// test's).
+inline CliResult RunCli(const std::string& args, int timeout_seconds = 0,
+                        const std::string& directory = "") {
   static int counter = 0;
   const std::string base = ::testing::TempDir() + "flightsim_cli_" + std::to_string(getpid()) +
                            "_" + std::to_string(++counter);
-  const std::string cmd =
-      std::string(FLIGHTSIM_EXE) + " " + args + " >" + base + ".out 2>" + base + ".err </dev/null";
+  const std::string cd = directory.empty() ? "" : "cd '" + directory + "' && ";
+  const std::string limit =
+      timeout_seconds > 0 ? "timeout " + std::to_string(timeout_seconds) + " " : "";
+  const std::string cmd = cd + limit + std::string(FLIGHTSIM_EXE) + " " + args + " >" + base +
+                          ".out 2>" + base + ".err </dev/null";
   const int raw = std::system(cmd.c_str());
   CliResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;

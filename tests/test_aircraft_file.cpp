@@ -283,8 +283,9 @@ TEST(AircraftFile, MissingFile) {
     LoadAircraft("/nonexistent/dir/x.yaml");
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot read aircraft file '/nonexistent/dir/x.yaml': "),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("/nonexistent/dir/x.yaml: cannot read the aircraft file: "),
+        std::string::npos)
         << e.what();
     EXPECT_NE(std::string(e.what()).find("No such file"), std::string::npos) << e.what();
   }
@@ -295,7 +296,8 @@ TEST(AircraftFile, DirectoryIsNotAFile) {
     LoadAircraft(FLIGHTSIM_DATA_DIR);
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot read aircraft file"), std::string::npos);
+    EXPECT_EQ(std::string(e.what()),
+              std::string(FLIGHTSIM_DATA_DIR) + ": is a directory, expected an aircraft file");
   }
 }
 

@@ -58,11 +58,13 @@ std::vector<CliErrorCase> Cases() {
       {"trim " + Bad("mach.yaml"), 1,
        "condition: Mach 0.98 is past 0.95: flightsim's aerodynamic models are for subsonic flight"},
       // The file system.
-      {"trim " + Data(""), 1, "cannot read aircraft file '" + Data("") + "': is a directory"},
+      {"trim " + Data(""), 1, Data("") + ": is a directory, expected an aircraft file"},
       {"trim /nonexistent/dir/plane.yaml", 1,
-       "cannot read aircraft file '/nonexistent/dir/plane.yaml': No such file or directory"},
-      {"trim /proc/self/mem", 1, "cannot read aircraft file '/proc/self/mem': Input/output error"},
-      {"trim /dev/zero", 1, "cannot read aircraft file '/dev/zero': larger than 16 MiB"},
+       "/nonexistent/dir/plane.yaml: cannot read the aircraft file: No such file or directory"},
+      {"trim /proc/self/mem", 1,
+       "/proc/self/mem: cannot read the aircraft file: Input/output error"},
+      {"trim /dev/zero", 1,
+       "/dev/zero: is not a regular file (a character device), expected an aircraft file"},
       // Condition flags: non-finite, outside the atmosphere, non-positive or too slow, too fast.
       {"trim" + navion + " --speed nan", 1, "condition: speed must be > 0 m/s, got nan"},
       {"trim" + navion + " --speed -inf", 1, "condition: speed must be > 0 m/s, got -inf"},
@@ -117,7 +119,7 @@ std::vector<CliErrorCase> Cases() {
       {"step" + navion + " --input elevator --amplitude 1 --duration 1e300 --rate 10", 1,
        "integration span: duration x output rate = 1e+301 samples, more than 1e+06"},
       {"sim" + navion + " --inputs /nonexistent/in.csv", 1,
-       "/nonexistent/in.csv: cannot open the inputs file"},
+       "/nonexistent/in.csv: cannot read the inputs CSV file"},
       {"sim" + navion + " --inputs " + Bad("inputs-not-a-number.csv"), 1,
        "inputs-not-a-number.csv:2: elevator: 'abc' is not a finite number"},
       {"sim" + navion + " --inputs " + Bad("inputs-unknown-column.csv"), 1,
@@ -199,7 +201,7 @@ TEST(BadInputsFileSystem, UnreadableFile) {
   const CliResult r = RunCli("trim " + path);
   std::remove(path.c_str());
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("cannot read aircraft file '" + path + "': Permission denied"),
+  EXPECT_NE(r.err.find(path + ": cannot read the aircraft file: Permission denied"),
             std::string::npos)
       << r.err;
   EXPECT_TRUE(r.out.empty());

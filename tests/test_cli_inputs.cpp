@@ -42,11 +42,9 @@ std::vector<BadInputs> Cases() {
        "history), got 1e-300 after 0"},
       {"Directory", Bad(""), Bad("") + ": is a directory, expected an inputs CSV file"},
       {"ReadError", "/proc/self/mem",
-       "/proc/self/mem: cannot read the inputs file: Input/output "
-       "error"},
+       "/proc/self/mem: cannot read the inputs CSV file: Input/output error"},
       {"DevZero", "/dev/zero",
-       "/dev/zero:1: line longer than 65536 bytes, the cap of a line (a row of eight numbers is "
-       "under 300)"},
+       "/dev/zero: is not a regular file (a character device), expected an inputs CSV file"},
   };
 }
 
@@ -75,9 +73,10 @@ TEST(CliInputsCsv, BomIsAccepted) {
   EXPECT_EQ(with_bom.out, without.out);
 }
 
-// An endless FIFO of comment lines (no row cap can stop it) stops at the byte cap: 256 MiB are
-// read, not more. The writer stops when flightsim closes the FIFO (EPIPE).
-TEST(CliInputsCsv, EndlessFifoStopsAtTheByteCap) {
+// An endless FIFO of comment lines (no row cap could stop it) is refused before a byte is read:
+// an input history is a regular file (input_file.hpp). The writer stops when flightsim closes
+// the FIFO (EPIPE).
+TEST(CliInputsCsv, EndlessFifoIsRefusedUnread) {
   const std::string fifo =
       ::testing::TempDir() + "flightsim_inputs_fifo_" + std::to_string(getpid());
   std::remove(fifo.c_str());
@@ -104,13 +103,11 @@ TEST(CliInputsCsv, EndlessFifoStopsAtTheByteCap) {
   std::remove(fifo.c_str());
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_EQ(r.err, "flightsim: " + fifo +
-                       ": larger than 256 MiB, the cap of an inputs file (1000000 rows of eight "
-                       "numbers at full precision fit)\n");
+                       ": is not a regular file (a FIFO), expected an inputs CSV file\n");
   EXPECT_TRUE(r.out.empty());
-  // The reader stopped at the cap: what was written is the cap plus at most what the pipe and
-  // the reader's last 64 KiB chunk held (a pipe holds 64 KiB by default, up to 1 MiB).
-  EXPECT_GT(written, std::size_t{256} << 20);
-  EXPECT_LT(written, (std::size_t{256} << 20) + (std::size_t{2} << 20));
+  // Nothing was read: the writer filled at most the pipe's buffer (64 KiB by default, up to
+  // 1 MiB) before its reader was gone.
+  EXPECT_LE(written, std::size_t{1} << 20);
 }
 
 }  // namespace

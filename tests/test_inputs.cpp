@@ -5,7 +5,6 @@
 // cases are Inputs.* in test_simulation.cpp.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -197,17 +196,12 @@ TEST(InputsCsv, FileSystemCasesAreNamed) {
   std::filesystem::create_directories(dir);
   EXPECT_EQ(LoadMessage(dir), dir + ": is a directory, expected an inputs CSV file");
   EXPECT_EQ(LoadMessage("/nonexistent/in.csv"),
-            "/nonexistent/in.csv: cannot open the inputs file: No such file or directory");
+            "/nonexistent/in.csv: cannot read the inputs CSV file: No such file or directory");
   EXPECT_EQ(LoadMessage("/proc/self/mem"),
-            "/proc/self/mem: cannot read the inputs file: Input/output error");
-  // An endless source stops at the line cap after 64 KiB, not after reading it all.
-  const auto start = std::chrono::steady_clock::now();
+            "/proc/self/mem: cannot read the inputs CSV file: Input/output error");
+  // An endless source is refused before a byte is read (an uncapped read would never end).
   EXPECT_EQ(LoadMessage("/dev/zero"),
-            "/dev/zero:1: line longer than 65536 bytes, the cap of a line (a row of eight "
-            "numbers is under 300)");
-  // Reading 64 KiB takes microseconds; 10 s leaves room for a sanitizer build on a loaded
-  // machine (an uncapped read of /dev/zero never ends).
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
+            "/dev/zero: is not a regular file (a character device), expected an inputs CSV file");
 }
 
 }  // namespace

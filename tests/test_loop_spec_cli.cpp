@@ -53,7 +53,7 @@ TEST(CliLoopSpec, BadInputIsOneLineAndExitOne) {
   ExpectCliError("loop " + Data("b747-cruise.yaml") + " --spec " + Data("b747-cruise.yaml"), 1,
                  "b747-cruise.yaml:");
   ExpectCliError("loop " + Data("b747-cruise.yaml") + " --spec /nonexistent.yaml", 1,
-                 "cannot read loop spec file '/nonexistent.yaml'");
+                 "/nonexistent.yaml: cannot read the loop spec file: No such file or directory");
   // Without --spec, --input and --pid stay required, with CLI11's words.
   ExpectCliError("loop " + Data("b747-cruise.yaml") + " --output theta --pid 1,0,0", 1,
                  "--input is required");

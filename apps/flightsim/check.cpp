@@ -82,7 +82,7 @@ void AddCheckCommand(CLI::App& app) {
     std::vector<std::string> files{opts->file};
     const bool aircraft = IsAircraftFile(opts->file);
     if (aircraft) {
-      files = LoadAircraft(opts->file).aircraft.daveml_files;
+      files = LoadAircraftFile(opts->file).aircraft.daveml_files;
       if (files.empty())
         throw InputError(opts->file +
                          ": the aircraft uses no DAVE-ML file (aerodynamics.daveml, "
@@ -93,7 +93,7 @@ void AddCheckCommand(CLI::App& app) {
     std::vector<daveml::Model> models;
     std::vector<std::string> checked;
     for (const std::string& f : files) {
-      daveml::Model m = daveml::LoadModel(f);
+      daveml::Model m = LoadModelFile(f);
       if (m.shots.empty() && !aircraft) throw InputError(f + ": no checkData staticShot to run");
       if (m.shots.empty()) continue;
       models.push_back(std::move(m));

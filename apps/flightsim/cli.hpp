@@ -7,8 +7,12 @@
 
 #include "flag_vocabulary.hpp"
 #include "flightsim/aircraft.hpp"
+#include "flightsim/aircraft_file.hpp"
 #include "flightsim/analysis.hpp"
 #include "flightsim/condition.hpp"
+#include "flightsim/daveml.hpp"
+#include "flightsim/inputs.hpp"
+#include "flightsim/loop_spec.hpp"
 #include "flightsim/trim.hpp"
 #include "json.hpp"
 #include "loading_flags.hpp"
@@ -37,6 +41,16 @@ void AddCommonOptions(CLI::App* command, CommonOptions& options);
 // Adds --units si|imperial (the tables' units, units.hpp's SetTableUnits) to a command whose
 // every table converts its values (InTableUnits); returns it (for the loop's excludes).
 CLI::Option* AddUnitsOption(CLI::App* command);
+
+// The command line's doors to the library's loaders: a command reads its files only through
+// these, and each registers every file the loader read (the aircraft's and the spec's
+// `files_read`, the history's own path) as an input of the command (output_file.hpp), so no
+// output of any command replaces a file it read. (CliOutputIdentity.OnlyTheLoadersOfCliCommonRead
+// checks that no other file of apps/ calls a library loader.)
+LoadedAircraft LoadAircraftFile(const std::string& path);
+daveml::Model LoadModelFile(const std::string& path);
+LoopSpec LoadLoopSpecFile(const std::string& path);
+InputHistory LoadInputHistoryFile(const std::string& path);
 
 struct Case {
   Aircraft aircraft;

@@ -45,9 +45,32 @@ void AddCommonOptions(CLI::App* cmd, CommonOptions& o) {
   cmd->add_flag("--json", o.json, "One JSON document on stdout");
 }
 
+LoadedAircraft LoadAircraftFile(const std::string& path) {
+  LoadedAircraft loaded = LoadAircraft(path);
+  RegisterInputs(loaded.aircraft.files_read);
+  return loaded;
+}
+
+daveml::Model LoadModelFile(const std::string& path) {
+  daveml::Model model = daveml::LoadModel(path);
+  RegisterInput(path);
+  return model;
+}
+
+LoopSpec LoadLoopSpecFile(const std::string& path) {
+  LoopSpec spec = LoadLoopSpec(path);
+  RegisterInputs(spec.files_read);
+  return spec;
+}
+
+InputHistory LoadInputHistoryFile(const std::string& path) {
+  InputHistory history = LoadInputHistory(path);
+  RegisterInput(path);
+  return history;
+}
+
 Case LoadCase(const CommonOptions& o) {
-  RegisterInput(o.aircraft_path);
-  LoadedAircraft loaded = LoadAircraft(o.aircraft_path);
+  LoadedAircraft loaded = LoadAircraftFile(o.aircraft_path);
   for (const std::string& w : loaded.warnings) std::cerr << "warning: " << Printable(w) << "\n";
   Case c{std::move(loaded.aircraft), {}, {}};
   c.condition = StartCondition(c.aircraft);

@@ -257,7 +257,7 @@ void RunLoopSpec(const CommonOptions& common, const TrimOptions& trim,
                  const LoopSpecOptions& options) {
   if ((options.csv == "-") + (options.plot == "-") + common.json > 1)
     throw InputError("--csv -, --plot - and --json all write on stdout: choose one");
-  const LoopSpec spec = LoadLoopSpec(options.path);
+  const LoopSpec spec = LoadLoopSpecFile(options.path);
   const Case c = LoadCase(common, trim);
   const OperatingPoint op = OperatingPointOf(c, trim);
   // The linear model's closed loop checks the spec's names before a nonlinear run too.

@@ -44,6 +44,7 @@ struct DirectOutput {
   std::string path;
   int fd;
   std::string content;
+  FileId id;
 };
 
 // An output renamed into place at commit.
@@ -52,6 +53,7 @@ struct RenamedOutput {
   std::string target;  // what the rename replaces (symbolic links resolved)
   std::string key;     // the target's canonical name: two outputs onto one file are refused
   TemporaryFile temporary;
+  std::optional<FileId> id;  // of the file replaced; none for a new file
 };
 
 std::vector<Input> g_inputs;
@@ -120,22 +122,26 @@ mode_t NewFileMode() {
   return 0666 & ~mask;
 }
 
-void CheckNotAnInput(const std::string& path, const FileId& id) {
-  for (const Input& input : g_inputs)
-    if (input.id == id)
-      Fail(path, input.path == path ? "it is an input of this command (choose another output name)"
-                                    : "it is the input '" + input.path +
-                                          "' of this command (choose another output name)");
+[[noreturn]] void FailAsInput(const std::string& path, const Input& input) {
+  Fail(path, input.path == path ? "it is an input of this command (choose another output name)"
+                                : "it is the input '" + input.path +
+                                      "' of this command (choose another output name)");
 }
 
-void StageDirect(const std::string& path, std::string&& content) {
+void CheckNotAnInput(const std::string& path, const FileId& id) {
+  for (const Input& input : g_inputs)
+    if (input.id == id) FailAsInput(path, input);
+}
+
+void StageDirect(const std::string& path, std::string&& content, const FileId& id) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
   if (fd < 0) Fail(path, errno);
-  g_direct.push_back({path, fd, std::move(content)});
+  g_direct.push_back({path, fd, std::move(content), id});
 }
 
 // `mode`: the replaced file's, or none for a new file (0666 less the umask).
-void StageRenamed(const std::string& path, const std::string& content, std::optional<mode_t> mode) {
+void StageRenamed(const std::string& path, const std::string& content, std::optional<mode_t> mode,
+                  std::optional<FileId> id) {
   const std::string target = FollowLinks(path);
   std::optional<TemporaryFile> temporary;
   try {
@@ -153,7 +159,7 @@ void StageRenamed(const std::string& path, const std::string& content, std::opti
   const int close_err = temporary->Close();
   if (err == 0) err = close_err;
   if (err != 0) Fail(path, err);  // the temporary's destructor removes it
-  g_renamed.push_back({path, target, key, std::move(*temporary)});
+  g_renamed.push_back({path, target, key, std::move(*temporary), id});
 }
 
 // Makes the renames durable; best effort (some file systems refuse fsync on a directory).
@@ -168,7 +174,18 @@ void SyncDirectoryOf(const std::string& path) {
 
 void RegisterInput(const std::string& path) {
   struct stat st;
-  if (::stat(path.c_str(), &st) == 0) g_inputs.push_back({{st.st_dev, st.st_ino}, path});
+  if (::stat(path.c_str(), &st) != 0) return;
+  const Input input{{st.st_dev, st.st_ino}, path};
+  // An output staged before its command read this file: refused all the same.
+  for (const DirectOutput& d : g_direct)
+    if (d.id == input.id) FailAsInput(d.path, input);
+  for (const RenamedOutput& r : g_renamed)
+    if (r.id == input.id) FailAsInput(r.path, input);
+  g_inputs.push_back(input);
+}
+
+void RegisterInputs(const std::vector<std::string>& paths) {
+  for (const std::string& path : paths) RegisterInput(path);
 }
 
 void StandardOutputBuffer::Append(std::string&& content) {
@@ -201,16 +218,17 @@ void WriteFileAtomically(const std::string& path, std::string content) {
   struct stat st;
   if (::stat(path.c_str(), &st) != 0) {
     if (errno != ENOENT) Fail(path, errno);
-    StageRenamed(path, content, std::nullopt);  // a new file (or a dangling link's target)
+    StageRenamed(path, content, std::nullopt, std::nullopt);  // a new file (or a dangling link's)
     return;
   }
-  CheckNotAnInput(path, {st.st_dev, st.st_ino});
+  const FileId id{st.st_dev, st.st_ino};
+  CheckNotAnInput(path, id);
   if (S_ISDIR(st.st_mode)) Fail(path, EISDIR);
-  if (!S_ISREG(st.st_mode)) return StageDirect(path, std::move(content));
+  if (!S_ISREG(st.st_mode)) return StageDirect(path, std::move(content), id);
   // rename() needs only the directory's permission: honour the file's own, as a shell's `>`
   // would.
   if (::access(path.c_str(), W_OK) != 0) Fail(path, errno);
-  StageRenamed(path, content, st.st_mode & 07777);
+  StageRenamed(path, content, st.st_mode & 07777, id);
 }
 
 void CommitOutputs(const std::string& standard_output) {

@@ -8,13 +8,17 @@
 #include <stdexcept>
 #include <streambuf>
 #include <string>
+#include <vector>
 
 namespace flightsim::cli {
 
-// Records a file the command reads (the aircraft, an input history): an output that is the
-// same file (device and inode, whatever the path) is refused. A path that cannot be stat()ed
-// is not recorded (reading it fails with its own message).
+// Records a file the command reads (the aircraft, every model it names, a loop spec, an input
+// history; cli.hpp's loaders register each file the library read): an output that is the same
+// file (device and inode, whatever the path: a symbolic or a hard link) is refused, whether it
+// is staged after the input is recorded or before (then RegisterInput throws the InputError
+// naming the output). A path that cannot be stat()ed is not recorded (it was not read).
 void RegisterInput(const std::string& path);
+void RegisterInputs(const std::vector<std::string>& paths);
 
 // Stages `content` as the output `path` ("-" is standard output, which main buffers):
 // - a regular file, or a new one: written to `TARGET.tmp-XXXXXX` now, renamed over TARGET by

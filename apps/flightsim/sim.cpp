@@ -3,7 +3,6 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "output_file.hpp"
 #include "response.hpp"
 
 namespace flightsim::cli {
@@ -22,8 +21,7 @@ void AddSimCommand(CLI::App& app) {
                   "from trim), wind_x, wind_y, wind_z (m/s, earth axes)")
       ->required();
   cmd->callback([opts] {
-    RegisterInput(opts->inputs);
-    InputHistory history = LoadInputHistory(opts->inputs);
+    InputHistory history = LoadInputHistoryFile(opts->inputs);
     bool lateral = false;
     for (const InputRow& row : history.rows())
       lateral = lateral || row.controls[kAileron] != 0.0 || row.controls[kRudder] != 0.0 ||

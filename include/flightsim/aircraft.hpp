@@ -196,6 +196,10 @@ struct Aircraft {
   // The DAVE-ML files the aircraft uses (aerodynamics, propulsion, mass properties), as paths
   // from the working directory: `flightsim check` runs their check-cases.
   std::vector<std::string> daveml_files;
+  // Every file read to build the aircraft, as opened (paths from the working directory): the
+  // aircraft file (LoadAircraft; not ParseAircraft's text), then each model it names, in the
+  // order read. The inputs an output must never replace.
+  std::vector<std::string> files_read;
 };
 
 }  // namespace flightsim

@@ -170,8 +170,9 @@ inline constexpr double kMaxWindSpeed = 150;
 InputHistory ParseInputHistory(std::string_view text, const std::string& file_name);
 
 // Reads a history from a CSV file in the form of ParseInputHistory, through the same parser, in
-// chunks: the size is capped as it is read (a FIFO or /dev/zero stops at the cap, not after
-// 1 GB), and a directory or a read error is named as such.
+// chunks: a regular file only (a directory, a FIFO or a device such as /dev/zero is refused
+// before a byte is read), its size capped at kMaxInputsFileBytes as it is read, a read error
+// named as such.
 InputHistory LoadInputHistory(const std::string& path);
 
 }  // namespace flightsim

@@ -48,7 +48,25 @@ struct LoopSpec {
   std::vector<SpecElement> controller;
   std::vector<std::string> gusts;  // g: w_g (along z_B, m/s) and/or v_g (along y_B)
   std::vector<double> step;        // the reference step r of each feedback signal (SI), 0 default
+  // The files the spec was read from (LoadLoopSpec: its own; none from ParseLoopSpec's text):
+  // the inputs an output must never replace.
+  std::vector<std::string> files_read;
 };
+
+// Caps of a spec, so that its analysis ends in a second or two. The analysis breaks the loop at
+// each feedback signal and at each control and computes each broken loop's transfer function,
+// O(n^3) in the n states, which grow with the rows (a lag, a washout and the elements' states
+// per row): its time grows with the fourth power of the rows (10, 20, 40 rows: 0.08, 0.5,
+// 3.6 s). A flight-control loop has a handful of rows (notes Table 7.1; the example specs 1 and
+// 3): 16 rows, and at most one element per control and row (4 x 16), hold every loop of the
+// notes with room to spare.
+inline constexpr int kMaxSpecFeedback = 16;
+// The shortest lag, washout or derivative filter (s) besides 0 (none, for a lag or a washout):
+// ten times faster than a 1 kHz flight-control computer's step, a thousand times faster than
+// an aircraft's fastest rigid-body mode. A shorter one is no dynamics at all (gain 1 or 0 at
+// every frequency of the loop) and makes the closed loop stiff beyond its eigensolver (a
+// washout of 1e-300 s is a pole at -1e300 rad/s: the Nyquist contour never closed).
+inline constexpr double kMinSpecTimeConstant = 1e-4;
 
 // Reads and checks a spec file: one-line InputErrors `FILE:LINE: KEY: what, legal, got`
 // (unknown keys, names not declared, gains and time constants out of range). Names are checked
