@@ -22,8 +22,9 @@ namespace fs = std::filesystem;
 const std::vector<std::string> kF16Files = {"f16.yaml", "F16_aero.dml", "F16_prop.dml",
                                             "F16_inertia.dml"};
 
-// A scratch copy of the F-16 (its aircraft file and the models it names), of the Navion, of the
-// B747 and its pitch-attitude loop spec, and of an input history; links to the aero model.
+// A scratch copy of the F-16 (its aircraft file and the models it names), of the Navion, the
+// Cessna 172, the B747 and its pitch-attitude loop spec, and of an input history; links to the
+// aero model, the spec and the Cessna.
 struct Scratch {
   fs::path dir;
   std::vector<std::pair<fs::path, std::string>> originals;  // every input and its bytes
@@ -35,6 +36,7 @@ struct Scratch {
     fs::create_directories(dir / "matrices");
     for (const std::string& f : kF16Files) Copy(Data(f), f);
     Copy(Data("navion.yaml"), "navion.yaml");
+    Copy(Data("cessna172.yaml"), "cessna.yaml");
     Copy(Data("b747-cruise.yaml"), "b747.yaml");
     Copy(Data("loops/b747-pitch-attitude.yaml"), "pitch.yaml");
     std::ofstream(dir / "inputs.csv") << "t,elevator\n0,0\n0.5,-0.01\n1,0\n";
@@ -42,6 +44,7 @@ struct Scratch {
     fs::create_hard_link(dir / "F16_aero.dml", dir / "aero-hard.csv");
     fs::create_symlink(dir / "F16_aero.dml", dir / "aero-link.svg");
     fs::create_symlink("pitch.yaml", dir / "pitch-link.svg");
+    fs::create_symlink("cessna.yaml", dir / "cessna-link.svg");
     fs::create_symlink("../F16_aero.dml", dir / "matrices" / "A_lon.csv");
   }
   ~Scratch() { fs::remove_all(dir); }
@@ -58,34 +61,35 @@ struct Case {
   std::string output;  // the output path as given, named by the message
 };
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.args; }
-
 std::vector<Case> Cases(const Scratch& s) {
-  const std::string f16 = s("f16.yaml");
+  const std::string f16 = s("f16.yaml");  // a step, impulse or doublet needs a size (0.01 rad)
   const std::string aero = s("F16_aero.dml");
   const std::string pitch = " --spec " + s("pitch.yaml") + " --nonlinear --duration 1 --rate 10";
   return {
       // The cases: a model the aircraft names, by its name and spelled differently.
-      {"step " + f16 + " --duration 1 --csv " + aero, aero},
+      {"step " + f16 + " --input elevator --amplitude 0.01 --duration 1 --csv " + aero, aero},
       {"freq " + f16 + " --csv " + s("F16_prop.dml"), s("F16_prop.dml")},
       {"sweep " + f16 + " --csv " + s("F16_inertia.dml"), s("F16_inertia.dml")},
       {"modes " + f16 + " --perturb alpha=1 --duration 1 --csv ./F16_aero.dml", "./F16_aero.dml"},
       {"loop b747.yaml" + pitch + " --csv pitch.yaml", "pitch.yaml"},
       // The aircraft file itself, an input history, the spec by a different spelling.
-      {"impulse " + f16 + " --duration 1 --csv " + f16, f16},
+      {"impulse " + f16 + " --input elevator --amplitude 0.01 --duration 1 --csv " + f16, f16},
       {"sim navion.yaml --inputs inputs.csv --csv " + s("inputs.csv"), s("inputs.csv")},
       {"loop " + s("b747.yaml") + pitch + " --csv " + s("./pitch.yaml"), s("./pitch.yaml")},
       // A hard link and a symbolic link to the model: the same file under another name.
-      {"doublet " + f16 + " --duration 1 --csv aero-hard.csv", "aero-hard.csv"},
+      {"doublet " + f16 + " --input elevator --amplitude 0.01 --duration 1 --csv aero-hard.csv",
+       "aero-hard.csv"},
       {"sim " + f16 + " --inputs inputs.csv --csv " + s("aero-hard.csv"), s("aero-hard.csv")},
       {"loop " + f16 + " --input elevator --output theta --pid -2,-0.5,-1 --csv aero-hard.csv",
        "aero-hard.csv"},
       // Pictures (--plot FILE.svg) through the symbolic link.
-      {"step " + f16 + " --duration 1 --plot aero-link.svg", "aero-link.svg"},
+      {"step " + f16 + " --input elevator --amplitude 0.01 --duration 1 --plot aero-link.svg",
+       "aero-link.svg"},
       {"freq " + f16 + " --plot aero-link.svg", "aero-link.svg"},
       {"modes " + f16 + " --perturb alpha=1 --duration 1 --plot aero-link.svg", "aero-link.svg"},
       {"sweep " + f16 + " --speed 150:200:50 --plot aero-link.svg", "aero-link.svg"},
-      {"cg-sweep " + f16 + " --plot aero-link.svg", "aero-link.svg"},
+      {"cg-sweep cessna.yaml --plot cessna-link.svg",
+       "cessna-link.svg"},  // (needs a configuration)
       {"tf " + f16 + " --plot aero-link.svg", "aero-link.svg"},
       {"loop " + f16 + " --input elevator --output theta --pid -2,-0.5,-1 --plot aero-link.svg",
        "aero-link.svg"},
@@ -123,8 +127,10 @@ TEST(CliOutputIdentity, NoOutputReplacesAFileTheCommandRead) {
 // the identity, not the directory or the name's form.
 TEST(CliOutputIdentity, AnOutputBesideTheInputsIsWritten) {
   const Scratch scratch;
-  const CliResult r = RunCli("step " + scratch("f16.yaml") + " --duration 1 --csv ./F16_aero.csv",
-                             120, scratch.dir.string());
+  const CliResult r =
+      RunCli("step " + scratch("f16.yaml") +
+                 " --input elevator --amplitude 0.01 --duration 1 --csv ./F16_aero.csv",
+             120, scratch.dir.string());
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(ReadAll(scratch("F16_aero.csv")).rfind("t,", 0), 0u);  // the CSV's header
 }

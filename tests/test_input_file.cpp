@@ -123,9 +123,8 @@ TEST(InputFile, TheLoadersListTheFilesTheyRead) {
   ASSERT_FALSE(read.empty());
   EXPECT_EQ(read.front(), Data("f16.yaml"));  // the aircraft file first
   std::sort(read.begin(), read.end());
-  const std::string dir = Data("");
-  EXPECT_EQ(read, (std::vector<std::string>{dir + "/F16_aero.dml", dir + "/F16_inertia.dml",
-                                            dir + "/F16_prop.dml", Data("f16.yaml")}));
+  EXPECT_EQ(read, (std::vector<std::string>{Data("F16_aero.dml"), Data("F16_inertia.dml"),
+                                            Data("F16_prop.dml"), Data("f16.yaml")}));
   EXPECT_EQ(LoadAircraft(Data("navion.yaml")).aircraft.files_read,
             std::vector<std::string>{Data("navion.yaml")});
   const std::string spec = Data("loops/b747-pitch-attitude.yaml");

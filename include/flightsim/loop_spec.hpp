@@ -53,7 +53,8 @@ struct LoopSpec {
   std::vector<std::string> files_read;
 };
 
-// Caps of a spec, so that its analysis ends in a second or two. The analysis breaks the loop at
+// Caps of a spec, so that its analysis ends (not yet in a second or two at the caps: see
+// docs/cli/loop-spec.md for the times measured). The analysis breaks the loop at
 // each feedback signal and at each control and computes each broken loop's transfer function,
 // O(n^3) in the n states, which grow with the rows (a lag, a washout and the elements' states
 // per row): its time grows with the fourth power of the rows (10, 20, 40 rows: 0.08, 0.5,
