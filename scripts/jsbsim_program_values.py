@@ -64,6 +64,11 @@ def main():
         if tree.tag != "fdm_config" or aero is None or aero.get("file"):
             continue
         reads, defined = reads_and_functions(aero)
+        if any(r.startswith("buoyant_forces/") for r in reads):
+            # JSBSim runs its buoyant forces after the aerodynamics, whose functions hold the
+            # values of that run: read afterwards, the gas cell's state is a later one.
+            print(f"{name}: reads buoyant_forces/, not comparable this way")
+            continue
         fdm = jsbsim.FGFDMExec(root)
         fdm.set_debug_level(0)
         try:

@@ -70,13 +70,17 @@ int Registry::SlotOf(const std::string& property) {
   return slot;
 }
 
-void Registry::Define(int slot, Fragment fragment, const std::string& where) {
+void Registry::Define(int slot, Fragment fragment, const std::string& where, bool component) {
   Slot& s = slots[slot];
+  if (s.definition >= 0 && component && definitions[s.definition].component) {
+    if (s.second_writer.empty()) s.second_writer = where;
+    return;
+  }
   if (s.definition >= 0)
     throw InputError(where + ": property '" + s.id + "' defined twice (first at " +
                      definitions[s.definition].where + ")");
   s.definition = static_cast<int>(definitions.size());
-  definitions.push_back(Definition{slot, where, std::move(fragment)});
+  definitions.push_back(Definition{slot, where, std::move(fragment), component});
 }
 
 }  // namespace detail
@@ -123,6 +127,16 @@ struct ProgramCompiler::Impl {
           continue;
         }
         const detail::Definition& d = registry.definitions[s.definition];
+        if (!s.second_writer.empty()) {
+          if (unresolved == nullptr)
+            throw InputError(d.where + ": property '" + s.id + "' is written by two components (" +
+                             s.second_writer +
+                             " too): which value JSBSim's order of running leaves is not a "
+                             "steady state flightsim evaluates");
+          state[top.slot] = kDone;
+          stack.pop_back();
+          continue;
+        }
         if (top.next == d.fragment.reads.size()) {
           state[top.slot] = kDone;
           order.push_back(s.definition);

@@ -46,6 +46,7 @@ struct Definition {
   int slot = 0;
   std::string where;  // the defining element
   Fragment fragment;
+  bool component = false;  // an FCS component's output (written, not tied, by JSBSim)
 };
 
 struct Slot {
@@ -55,6 +56,7 @@ struct Slot {
   double value = std::numeric_limits<double>::quiet_NaN();  // a constant's
   bool root = false;                                        // a Term or Require
   int definition = -1;
+  std::string second_writer;  // a second component writing it, where (see Registry::Define)
 };
 
 // The compiler's state: the slots, keyed by canonical property, and the definitions.
@@ -66,8 +68,11 @@ struct Registry {
 
   // The slot of a canonical property, added when new.
   int SlotOf(const std::string& property);
-  // Registers the definition of `slot`; InputError at `where` when it has one already.
-  void Define(int slot, Fragment fragment, const std::string& where);
+  // Registers the definition of `slot`; InputError at `where` when it has one already, unless
+  // both are components' outputs: JSBSim ties a function's or table's property (a second
+  // binding is its error too) but components only write theirs, so two may write one; that
+  // property is then refused only where something reads it (second_writer).
+  void Define(int slot, Fragment fragment, const std::string& where, bool component = false);
 };
 
 // A property name as written after a '-' sign is taken off, checked (InputError at `e`) and

@@ -53,7 +53,7 @@ class ComponentCompiler {
     } else if (type == "actuator") {
       Actuator();
     } else if (type == "integrator" || type == "pid") {
-      Fail(c_, "an " + type + " has no steady state (flightsim evaluates the FCS at rest)");
+      Fail(c_, "<" + type + "> has no steady state (flightsim evaluates the FCS at rest)");
     } else {
       Fail(c_, "flight-control component not supported by flightsim at steady state");
     }
@@ -426,7 +426,7 @@ void DefineComponent(Registry& registry, const Element& component, const std::st
   ComponentCompiler compiler(registry, component, file);
   compiler.Output();
   const std::string where = Where(file, component);
-  registry.Define(slot, compiler.emitter().Finish(slot), where);
+  registry.Define(slot, compiler.emitter().Finish(slot), where, true);
   // Each <output> property takes the same value.
   for (const auto& out : component.children) {
     if (out->name != "output") continue;
@@ -434,7 +434,7 @@ void DefineComponent(Registry& registry, const Element& component, const std::st
     if (copy == slot) continue;
     Emitter load(registry, file);
     load.Property(*out, registry.slots[slot].id);
-    registry.Define(copy, load.Finish(copy), Where(file, *out));
+    registry.Define(copy, load.Finish(copy), Where(file, *out), true);
   }
 }
 

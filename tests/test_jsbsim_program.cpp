@@ -14,6 +14,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -541,6 +542,31 @@ TEST(JsbsimProgram, BadInputs) {
   expect(CompileError("<switch name=\"s\"><test value=\"1\">a =&gt; 1</test></switch>", {{"a", 0}},
                       true),
          "test", "comparison '=>'");
+  // A property two components write: refused where it is read.
+  {
+    const std::unique_ptr<xml::Element> tree = xml::ReadTree(
+        "<a><summer name=\"fcs/x\"><input>a</input></summer>\n"
+        "<pure_gain name=\"fcs/x\"><input>a</input><gain>2</gain></pure_gain></a>",
+        kFile);
+    jsbsim::ProgramCompiler unread(kFile);
+    unread.Input("a");
+    unread.DefineComponent(*tree->children[0], kFile);
+    unread.DefineComponent(*tree->children[1], kFile);
+    EXPECT_NO_THROW(unread.Compile());
+    jsbsim::ProgramCompiler read(kFile);
+    read.Input("a");
+    read.DefineComponent(*tree->children[0], kFile);
+    read.DefineComponent(*tree->children[1], kFile);
+    read.Require("fcs/x");
+    std::string message;
+    try {
+      read.Compile();
+    } catch (const InputError& e) {
+      message = e.what();
+    }
+    expect(message, "test.xml:1: summer",
+           "property 'fcs/x' is written by two components (test.xml:2: pure_gain too)");
+  }
   // A property defined twice.
   {
     const std::unique_ptr<xml::Element> tree = xml::ReadTree(
@@ -697,6 +723,118 @@ TEST(JsbsimProgramFleet, FunctionValuesEqualJsbsims) {
   std::printf("JSBSim cross-check: %d aircraft, %d function values, worst relative error %.3g\n",
               aircraft, compared, worst);
   EXPECT_GT(compared, 0);
+}
+
+// The flight-control components of an aircraft file: its <flight_control>, <autopilot> and
+// <system> channels, inline or in a system file of the aircraft's Systems/ or the root's
+// systems/ folder.
+void Components(const xml::Element& root, const std::filesystem::path& aircraft_dir,
+                std::vector<std::pair<std::shared_ptr<xml::Element>, std::string>>& trees,
+                std::vector<std::pair<const xml::Element*, std::string>>& components) {
+  for (const auto& block : root.children) {
+    if (block->name != "flight_control" && block->name != "autopilot" && block->name != "system")
+      continue;
+    const xml::Element* at = block.get();
+    std::string file = (aircraft_dir / (aircraft_dir.filename().string() + ".xml")).string();
+    if (const std::string* name = block->Attribute("file")) {
+      for (const std::filesystem::path& dir :
+           {aircraft_dir / "Systems", aircraft_dir.parent_path().parent_path() / "systems"}) {
+        const std::filesystem::path path = dir / (*name + ".xml");
+        if (!std::filesystem::exists(path)) continue;
+        trees.emplace_back(xml::ReadTree(ReadText(path), path.string()), path.string());
+        at = trees.back().first.get();
+        file = path.string();
+        break;
+      }
+    }
+    for (const auto& channel : at->children)
+      if (channel->name == "channel")
+        for (const auto& c : channel->children)
+          if (c->name != "description" && c->name != "documentation")
+            components.emplace_back(c.get(), file);
+  }
+}
+
+// The surface positions FGFCS binds itself, which flightsim supplies.
+bool IsSurfacePosition(const std::string& p) {
+  for (const char* s :
+       {"left-aileron", "right-aileron", "elevator", "rudder", "flap", "speedbrake", "spoiler"})
+    for (const char* prefix : {"fcs/", "fcs/mag-"})
+      if (p.rfind(std::string(prefix) + s + "-pos-", 0) == 0) return true;
+  return false;
+}
+
+// Where the aerodynamics reads a property the FCS computes (not a surface position), the
+// components that compute it compile at steady state: printed per aircraft, with what they
+// read in turn.
+TEST(JsbsimProgramFleet, FcsOutputsTheAerodynamicsReads) {
+  if (FleetRoot() == nullptr) GTEST_SKIP() << "FLIGHTSIM_JSBSIM_ROOT not set";
+  int aircraft = 0, compiled = 0;
+  for (const auto& dir :
+       std::filesystem::directory_iterator(std::filesystem::path(FleetRoot()) / "aircraft")) {
+    const std::filesystem::path path = dir.path() / (dir.path().filename().string() + ".xml");
+    if (!std::filesystem::exists(path)) continue;
+    std::unique_ptr<xml::Element> tree;
+    try {
+      tree = xml::ReadTree(ReadText(path), path.string());
+    } catch (const InputError&) {
+      continue;
+    }
+    const xml::Element* aero = tree->Child("aerodynamics");
+    if (tree->name != "fdm_config" || aero == nullptr || aero->Attribute("file")) continue;
+    std::vector<std::pair<std::shared_ptr<xml::Element>, std::string>> trees;
+    std::vector<std::pair<const xml::Element*, std::string>> components;
+    Components(*tree, dir.path(), trees, components);
+    jsbsim::ProgramCompiler compiler(path.string());
+    for (const auto& c : aero->children) {
+      if (c->name == "function") compiler.Define(*c->Attribute("name"), *c, path.string());
+      if (c->name == "axis")
+        for (const auto& f : c->children)
+          if (f->name == "function") compiler.Term(*f, path.string());
+    }
+    std::vector<std::string> fcs_read;
+    for (const std::string& p : compiler.Unresolved())
+      if (!IsSurfacePosition(p)) fcs_read.push_back(p);
+    std::string refused;
+    for (const auto& [c, file] : components) {
+      try {
+        compiler.DefineComponent(*c, file);
+      } catch (const InputError& e) {
+        refused += std::string(" [") + e.what() + "]";
+      }
+    }
+    std::string computed;
+    for (const std::string& p : fcs_read)
+      if (compiler.Defines(p)) computed += " " + p;
+    if (computed.empty()) continue;
+    ++aircraft;
+    std::string leaves;
+    for (const std::string& p : compiler.Unresolved()) {
+      compiler.Input(p);
+      if (!IsSurfacePosition(p) && p.rfind("aero/", 0) != 0 && p.rfind("velocities/", 0) != 0 &&
+          p.rfind("metrics/", 0) != 0)
+        leaves += " " + p;
+    }
+    try {
+      compiler.Compile();
+      ++compiled;
+      std::printf("%s: FCS computes%s; from%s\n", dir.path().filename().c_str(), computed.c_str(),
+                  leaves.c_str());
+    } catch (const InputError& e) {
+      // The P-51D's buffet (systems/alpha_buffet/*) reads a sine wave of simulation time that
+      // two of its system files write: no steady state; the aircraft reader sets it.
+      const bool p51d =
+          dir.path().filename() == "p51d" && std::string(e.what()).find(
+                                                 "'fcs/sine-wave-generator' is written by two "
+                                                 "components") != std::string::npos;
+      if (!p51d) ADD_FAILURE() << e.what();
+    }
+    if (!refused.empty())
+      std::printf("  components refused (not needed by the aerodynamics):%s\n", refused.c_str());
+  }
+  std::printf("%d of %d aircraft whose aerodynamics reads FCS outputs compile them\n", compiled,
+              aircraft);
+  EXPECT_EQ(compiled, aircraft - 1);
 }
 
 }  // namespace
