@@ -23,6 +23,9 @@ option(FLIGHTSIM_STATIC_DEPS "Link executables against the dependencies' static 
        ${_static_deps_default})
 
 if(FLIGHTSIM_SANITIZE)
+  # -O1 (AddressSanitizer's recommended level) and line tables only (-g1: enough for the reports'
+  # file:line): the sanitizer build is CI's longest stage, and -O2 -g costs it minutes.
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -84,6 +87,9 @@ install(TARGETS flightsim EXPORT flightsimTargets
 install(DIRECTORY include/flightsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT flightsimTargets NAMESPACE flightsim::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flightsim)
+# The same package from the build tree (flightsimConfig.cmake below sits beside it): the Python
+# module's build links this build's library instead of compiling src/ a second time.
+export(EXPORT flightsimTargets NAMESPACE flightsim:: FILE ${PROJECT_BINARY_DIR}/flightsimTargets.cmake)
 configure_package_config_file(cmake/flightsimConfig.cmake.in
   ${PROJECT_BINARY_DIR}/flightsimConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flightsim)

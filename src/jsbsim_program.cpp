@@ -245,6 +245,7 @@ daveml::Model ProgramCompiler::Compile() {
     v.initial = s.value;
     model.variables.push_back(std::move(v));
   }
+  model.IndexVariables();
   for (const int d : order) {
     detail::Fragment& f = registry.definitions[d].fragment;
     const int code_base = static_cast<int>(model.code.size());

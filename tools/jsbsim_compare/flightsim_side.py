@@ -1,0 +1,154 @@
+"""The flightsim side: its CLI on the same aircraft file, and the comparison with JSBSim.
+
+Interfaces used (flightsim's CLI, JSON on stdout, exit status 0 on success; an error is one
+line on stderr):
+- `flightsim trim FILE.xml --altitude M --cas M/S --json` (gliders: `--glide`): the document
+  `flightsim trim --json` prints today for YAML files (condition, trim: alpha, theta, elevator,
+  throttle, ...);
+- `flightsim modes FILE.xml --altitude M --cas M/S --json`: longitudinal/lateral modes and
+  handling_qualities.verdicts[].level;
+- loads at given states: jsbsim-fdm's facade call `LoadsAt(aircraft, altitude, v_B, w_B, u,
+  alphadot)` (include/flightsim/analysis.hpp on that branch), expected on the CLI as
+  `flightsim loads FILE.xml --states STATES.json --json`, STATES.json being the `forces`
+  subcommand's document (each state's "state": the air data JSBSim had, SI and rad, alphadot =
+  0, surface positions, throttle per engine), answering
+  `{"states": [{"aero": {"force": [X, Y, Z], "moment": [L, M, N]}, "prop": {...}}, ...]}` in N
+  and N m, body axes (x forward, y right, z down), about the CG. Until that exists the
+  comparison is "not run", with flightsim's own message.
+
+The loads must be evaluated at JSBSim's air data (density, pressure, temperature, speed of
+sound: the state's fields), not at an ISA altitude: JSBSim's standard atmosphere
+(FGStandardAtmosphere: geometric to geopotential altitude, R = 1716.56 ft lbf/(slug R)) and
+flightsim's (include/flightsim/atmosphere.hpp) part by more than the 1e-6 the comparison asks
+for; `atmosphere_gap` measures by how much on the states drawn.
+"""
+
+import json
+import math
+import os
+import subprocess
+import tempfile
+
+from .states import COMPONENTS, settled
+
+
+def run(binary, *args, timeout=120):
+    """(document or None, message) of one flightsim command with --json."""
+    if not binary or not os.path.exists(binary):
+        return None, f"not run: no flightsim binary ({binary})"
+    try:
+        p = subprocess.run([binary, *map(str, args), "--json"], capture_output=True, text=True,
+                           timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return None, f"flightsim {args[0]}: timed out after {timeout} s"
+    except OSError as e:  # not executable, being rebuilt, ...
+        return None, f"not run: flightsim binary {binary}: {e.strerror}"
+    if p.returncode != 0:
+        msg = (p.stderr.strip() or p.stdout.strip()).splitlines()
+        return None, msg[-1] if msg else f"exit status {p.returncode}"
+    try:
+        return json.loads(p.stdout), ""
+    except json.JSONDecodeError as e:
+        return None, f"flightsim {args[0]}: output is not JSON ({e})"
+
+
+def trim(binary, xml, altitude_m, cas_mps, glider=False):
+    args = ["trim", xml, "--altitude", repr(altitude_m), "--cas", repr(cas_mps)]
+    if glider:
+        args.append("--glide")
+    doc, msg = run(binary, *args)
+    if doc is None:
+        return {"trimmed": False, "message": msg}
+    t = doc.get("trim", {})
+    return {"trimmed": True, "alpha": t.get("alpha"), "theta": t.get("theta"),
+            "elevator": t.get("elevator"), "aileron": t.get("aileron"),
+            "rudder": t.get("rudder"), "beta": t.get("beta"), "phi": t.get("phi"),
+            "throttle": t.get("throttle"), "gamma": doc.get("condition", {}).get("gamma"),
+            "speed": doc.get("condition", {}).get("speed"),
+            "residual": t.get("residual")}
+
+
+def modes(binary, xml, altitude_m, cas_mps, glider=False):
+    args = ["modes", xml, "--altitude", repr(altitude_m), "--cas", repr(cas_mps)]
+    if glider:
+        args.append("--glide")
+    doc, msg = run(binary, *args)
+    if doc is None:
+        return {"ok": False, "message": msg}
+    names = [m["name"] for blk in ("longitudinal", "lateral")
+             for m in doc.get(blk, {}).get("modes", [])]
+    levels = [v.get("level") for v in doc.get("handling_qualities", {}).get("verdicts", [])]
+    levels = [lv for lv in levels if lv is not None]
+    return {"ok": True, "modes": names, "worst_level": max(levels) if levels else None,
+            "verdicts": doc.get("handling_qualities", {}).get("verdicts", [])}
+
+
+def loads(binary, xml, forces_doc):
+    """flightsim's loads at the states of a `forces` document (see the module's docstring)."""
+    with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
+        json.dump(forces_doc, f)
+        path = f.name
+    try:
+        doc, msg = run(binary, "loads", xml, "--states", path)
+    finally:
+        os.unlink(path)
+    if doc is None:
+        return None, msg
+    return doc.get("states"), ""
+
+
+def compare(forces_doc, fs_states):
+    """The largest difference of each component over the states, relative to the state's force
+    scale (qbar S for X, Y, Z; qbar S b for L, N; qbar S c for M), aero and prop separately,
+    over the states whose JSBSim loads settled (states.settled)."""
+    out = {}
+    for part in ("aero", "prop"):
+        worst = {c: 0.0 for c in COMPONENTS}
+        where = {c: None for c in COMPONENTS}
+        for i, (rec, fs) in enumerate(zip(forces_doc["states"], fs_states)):
+            if not settled(rec):
+                continue
+            js = rec["jsbsim"]
+            sc = js["scale"]
+            scales = [sc["force"]] * 3 + [sc["moment_lateral"], sc["moment_pitch"],
+                                          sc["moment_lateral"]]
+            a = js[part]["force"] + js[part]["moment"]
+            b = fs[part]["force"] + fs[part]["moment"]
+            for c, x, y, s in zip(COMPONENTS, a, b, scales):
+                d = abs(x - y) / s
+                if d > worst[c]:
+                    worst[c], where[c] = d, i
+        out[part] = {"max_relative": worst, "state": where}
+    out["max_relative"] = max(max(out[p]["max_relative"].values()) for p in ("aero", "prop"))
+    out["states"] = sum(1 for r in forces_doc["states"][:len(fs_states)] if settled(r))
+    return out
+
+
+# flightsim's ISA (include/flightsim/atmosphere.hpp, troposphere), to measure the gap only
+_R, _T0, _P0, _LAPSE, _G0 = 287.05287, 288.15, 101325.0, 0.0065, 9.80665
+_EARTH_RADIUS = 20855531.5 * 0.3048  # FGStandardAtmosphere's, for geometric -> geopotential
+
+
+def _isa(h):
+    T = _T0 - _LAPSE * h
+    p = _P0 * (T / _T0) ** (_G0 / (_LAPSE * _R))
+    return p / (_R * T), math.sqrt(1.4 * _R * T)
+
+
+def atmosphere_gap(forces_docs):
+    """Largest relative difference of density and speed of sound between JSBSim's atmosphere at
+    the states and flightsim's ISA at the same altitude taken as geopotential, or converted to
+    geopotential as JSBSim converts it (states below the tropopause)."""
+    gap = {"as_geopotential": [0.0, 0.0], "converted": [0.0, 0.0]}
+    for doc in forces_docs:
+        for rec in doc["states"]:
+            s = rec["state"]
+            h = s["altitude"]
+            if h > 11000.0:
+                continue
+            for key, hh in (("as_geopotential", h), ("converted", h * _EARTH_RADIUS / (_EARTH_RADIUS + h))):
+                rho, a = _isa(hh)
+                g = gap[key]
+                g[0] = max(g[0], abs(rho / s["density"] - 1.0))
+                g[1] = max(g[1], abs(a / s["speed_of_sound"] - 1.0))
+    return gap
