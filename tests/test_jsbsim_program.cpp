@@ -312,8 +312,9 @@ TEST(JsbsimProgram, DependencyOrderAndReach) {
   w.slots[x] = 4;
   w.slots[elevator] = 0.1;
   daveml::Evaluate(model, w);
-  EXPECT_EQ(w.slots[c], 10.0);  // (4 + 1) * 2
-  EXPECT_EQ(w.slots[e], 0.1);   // the input, not the definition
+  EXPECT_EQ(w.slots[c], 10.0);    // (4 + 1) * 2
+  EXPECT_EQ(model.Slot("c"), c);  // the variables are indexed by property
+  EXPECT_EQ(w.slots[e], 0.1);     // the input, not the definition
 }
 
 // A chain of 20,000 properties, each the next plus 1, compiles without recursing along it and
