@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "flightsim/errors.hpp"
+#include "flightsim/jsbsim_propulsion.hpp"  // StructuralToBody
 
 namespace flightsim::jsbsim {
 namespace {
@@ -154,6 +155,8 @@ double ValueInSi(const xml::Element& e, Quantity q, const std::string& file) {
   return NumberOf(e, file) * factor;
 }
 
+double SiPerInternalUnit(Quantity q) { return UnitsOf(q).internal_to_si; }
+
 double ChildValueInSi(const xml::Element& parent, const char* child, Quantity q, double fallback,
                       const std::string& file) {
   const xml::Element* c = parent.Child(child);
@@ -178,8 +181,7 @@ Vector3<double> LocationInSi(const xml::Element& location, const std::string& fi
 }
 
 Vector3<double> BodyFromStructural(const Vector3<double>& point_S, const Vector3<double>& cg_S) {
-  const Vector3<double> d = point_S - cg_S;
-  return Vector3<double>(-d.x(), d.y(), -d.z());
+  return StructuralToBody(point_S, cg_S);
 }
 
 }  // namespace flightsim::jsbsim

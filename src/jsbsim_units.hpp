@@ -42,6 +42,9 @@ enum class Quantity {
 // the text is not one number or the unit is not one JSBSim converts to the quantity's unit.
 double ValueInSi(const xml::Element& e, Quantity q, const std::string& file);
 
+// SI per internal unit of `q` (0.45359237 for kWeight: kg per LBS).
+double SiPerInternalUnit(Quantity q);
+
 // The value of `parent`'s child `child` in SI, or `fallback` (already SI) when there is none.
 double ChildValueInSi(const xml::Element& parent, const char* child, Quantity q, double fallback,
                       const std::string& file);
