@@ -201,8 +201,8 @@ TurbineEngine ReadTurbine(const xml::Element& e, const std::string& file) {
   // JSBSim dereferences these lookups without a check (FGTurbine::Run): a file without them
   // cannot run there either.
   if (idle == nullptr) Fail(file, e, "no <function name=\"IdleThrust\">");
-  if (mil == nullptr) Fail(file, e, "no <function name=\"MilThrust\">");
   t.idle_thrust = ReadEngineTable(*idle, file);
+  if (mil == nullptr) Fail(file, e, "no <function name=\"MilThrust\">");
   t.mil_thrust_table = ReadEngineTable(*mil, file);
   if (t.augments_at_full_throttle) {
     if (aug == nullptr)

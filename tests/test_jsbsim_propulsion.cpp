@@ -80,13 +80,13 @@ TEST(JsbsimPropulsion, FuelFractionSetsEveryTanksContents) {
 }
 
 TEST(JsbsimPropulsion, AircraftsOwnEnginesFolderComesBeforeTheRoots) {
-  // The F-4N's Engines/J79-GE-11A.xml (tsfc 0.98, IdleThrust 0.0420 at Mach 0, -10000 ft)
-  // differs from the root's engine/J79-GE-11A.xml (0.0430): JSBSim reads the aircraft's own.
+  // The F-4N's Engines/J79-GE-11A.xml (tables to 50000 ft: 7 altitude breakpoints) differs
+  // from the root's engine/J79-GE-11A.xml (to 60000 ft: 8): JSBSim reads the aircraft's own.
   const PropulsionRead r = ReadAircraft(Aircraft("F4N"));
   ASSERT_EQ(r.sources.size(), 2u);
   EXPECT_EQ(fs::path(r.sources[0].engine_file),
             fs::path(kRoot + "/aircraft/F4N/Engines/J79-GE-11A.xml"));
-  EXPECT_DOUBLE_EQ(r.propulsion.engines[0].turbine.idle_thrust.table.values[0], 0.0420);
+  EXPECT_EQ(r.propulsion.engines[0].turbine.idle_thrust.table.axes[1].breakpoints.size(), 7u);
   EXPECT_TRUE(r.propulsion.engines[0].turbine.augments_at_full_throttle);
 }
 

@@ -56,8 +56,8 @@ TEST(JsbsimUnits, UnitAttributeUsesJsbsimsFactors) {
   ExpectNear(Value("<ixx unit=\"KG*M2\">1</ixx>", Quantity::kInertia), 0.9999099874119802);
   ExpectNear(Value("<wing_incidence unit=\"DEG\">90</wing_incidence>", Quantity::kAngleRad),
              std::acos(-1.0) / 2);
-  // 1000 WATTS = 1.341022 HP (JSBSim) = 1000.0000668 W with the 550 ft lbf/s horsepower.
-  ExpectNear(Value("<maxhp unit=\"WATTS\">1000</maxhp>", Quantity::kPowerHp), 1000.0000668110052);
+  // 1000 WATTS = 1.341022 HP (JSBSim) = 999.99993319 W with the 550 ft lbf/s horsepower.
+  ExpectNear(Value("<maxhp unit=\"WATTS\">1000</maxhp>", Quantity::kPowerHp), 999.9999331889992);
   ExpectNear(Value("<power unit=\"HP\">1</power>", Quantity::kPowerWatts), 1.0 / 0.001341022);
   ExpectNear(Value("<static-fmep unit=\"INHG\">1</static-fmep>", Quantity::kPressurePa), 3386.0);
 }
