@@ -3,12 +3,13 @@
 
 Run with the jsbsim package (1.3.3): /work/venv-jsbsim/bin/python scripts/jsbsim_propulsion_compare.py
 
-For each case the aircraft is started at the altitude and Mach number with its engines running
-and the throttle set, held in place (forces/hold-down, so the air data stay at the initial
-condition), and run for 60 s so the spools settle (FGTurbine::Run's Seek). It prints one line per
-case: aircraft, altitude ft, Mach, throttle, JSBSim's density altitude ft and Mach, engine 0's
-thrust in lbf after run_ic (FGTurbine::Trim) and after 60 s (FGTurbine::Run), N2, and the
-propulsive body force fbx (lbf) and pitching moment (lbf ft) about the CG with the CG (in).
+For each case the aircraft is started at the altitude and Mach number with its engines running,
+mixture 1 and propeller advance 1, the throttle set, its state frozen (the integrators set to
+none, so the air data stay exactly those of the initial condition), and run for 60 s so the
+spools, manifold pressure and propeller rpm settle (constant to the printed digits from 30 s). It prints one line per
+case: the condition, JSBSim's density altitude (ft) and Mach, engine 0's thrust (lbf) after
+run_ic and after 60 s, N2 or the propeller's rpm, J, C_T and induced velocity, the air data
+(psf, R, slug/ft^3, ft/s), the propulsive force and moments (lbf, lbf ft) and the CG (in).
 """
 import jsbsim
 
@@ -20,7 +21,20 @@ CASES = [
     ("F4N", 20000.0, 0.9, 0.9),
     ("F4N", 20000.0, 0.9, 1.0),
     ("F4N", 5000.0, 0.5, 0.6),
+    ("c172p", 5000.0, 0.15, 0.8),
+    ("c172p", 2000.0, 0.12, 1.0),
+    ("c182", 5000.0, 0.18, 0.8),
+    ("pa28", 4000.0, 0.15, 0.9),
+    ("c310", 6000.0, 0.25, 0.9),
 ]
+
+
+def get(fdm, name):
+    """The property's value, or NaN when the model has no such property (a turbine's rpm)."""
+    try:
+        return fdm[name]
+    except KeyError:
+        return float("nan")
 
 
 def run(aircraft, alt_ft, mach, throttle):
@@ -34,7 +48,13 @@ def run(aircraft, alt_ft, mach, throttle):
     n = fdm.get_propulsion().get_num_engines()
     for i in range(n):
         fdm[f"fcs/throttle-cmd-norm[{i}]"] = throttle
-    fdm["forces/hold-down"] = 1
+        fdm[f"fcs/mixture-cmd-norm[{i}]"] = 1.0
+        fdm[f"fcs/advance-cmd-norm[{i}]"] = 1.0
+    # Freeze the state (integrators "none"): the air data stay those of the initial condition
+    # exactly, and the engines settle at it.
+    for which in ("rate/rotational", "rate/translational", "position/rotational",
+                  "position/translational"):
+        fdm[f"simulation/integrator/{which}"] = 0
     fdm.run_ic()
     thrust_ic = fdm["propulsion/engine[0]/thrust-lbs"]
     dt = fdm.get_delta_t()
@@ -46,11 +66,21 @@ def run(aircraft, alt_ft, mach, throttle):
         f" mach_now {fdm['velocities/mach']:.9f}"
         f" throttle_pos {fdm['fcs/throttle-pos-norm[0]']:.6f}"
         f" thrust_ic {thrust_ic:.6f} thrust_run {fdm['propulsion/engine[0]/thrust-lbs']:.6f}"
-        f" n2 {fdm['propulsion/engine[0]/n2']:.6f}"
+        f" n2 {get(fdm, 'propulsion/engine[0]/n2'):.6f}"
         f" fbx {fdm['forces/fbx-prop-lbs']:.6f} fbz {fdm['forces/fbz-prop-lbs']:.6f}"
         f" m {fdm['moments/m-prop-lbsft']:.6f}"
         f" cg_in {fdm['inertia/cg-x-in']:.6f} {fdm['inertia/cg-y-in']:.6f}"
         f" {fdm['inertia/cg-z-in']:.6f}"
+        f" p_psf {fdm['atmosphere/P-psf']:.9f} T_R {fdm['atmosphere/T-R']:.9f}"
+        f" rho {fdm['atmosphere/rho-slugs_ft3']:.12f} a_fps {fdm['atmosphere/a-fps']:.9f}"
+        f" uvw {fdm['velocities/u-aero-fps']:.9f} {fdm['velocities/v-aero-fps']:.9f}"
+        f" {fdm['velocities/w-aero-fps']:.9f}"
+        f" rpm {get(fdm, 'propulsion/engine[0]/propeller-rpm'):.6f}"
+        f" J {get(fdm, 'propulsion/engine[0]/advance-ratio'):.9f}"
+        f" ct {get(fdm, 'propulsion/engine[0]/thrust-coefficient'):.9f}"
+        f" vi {get(fdm, 'propulsion/engine[0]/prop-induced-velocity_fps'):.9f}"
+        f" pitch {get(fdm, 'propulsion/engine[0]/blade-angle'):.9f}"
+        f" l {fdm['moments/l-prop-lbsft']:.6f} n {fdm['moments/n-prop-lbsft']:.6f}"
     )
 
 

@@ -1,6 +1,7 @@
 // JSBSim's <propulsion> block: engines, thrusters and tanks (src/jsbsim_propulsion_read.hpp).
 #include "jsbsim_propulsion_read.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -83,27 +84,32 @@ std::vector<double> Numbers(const std::string& text, const std::string& file,
   return out;
 }
 
-// A <function name=NAME> of an engine file holding one <table> of velocities/mach and
-// atmosphere/density-altitude (every turbine of JSBSim 1.3.3's fleet but two); FGTable's lookup.
-EngineTable ReadEngineTable(const xml::Element& function, const std::string& file) {
-  const xml::Element* table = nullptr;
-  for (const auto& c : function.children) {
-    if (c->name == "description") continue;
-    if (c->name != "table" || table != nullptr)
-      Fail(file, *c,
-           "flightsim reads an engine function that is one <table> of velocities/mach and "
-           "atmosphere/density-altitude, not <" +
-               c->name + ">");
-    table = c.get();
+// The rows of numbers of a <tableData>.
+std::vector<std::vector<double>> DataRows(const xml::Element& data, const std::string& file) {
+  std::istringstream lines(data.text);
+  std::string line;
+  std::vector<std::vector<double>> rows;
+  while (std::getline(lines, line)) {
+    std::vector<double> numbers = Numbers(line, file, data);
+    if (!numbers.empty()) rows.push_back(std::move(numbers));
   }
-  if (table == nullptr) Fail(file, function, "holds no <table>");
+  if (rows.empty()) Fail(file, data, "is empty");
+  return rows;
+}
+
+// A <table> of one or two variables (FGTable): 1-D "x y" per line; 2-D a first line of column
+// breakpoints, then "row v1 v2 ...". `positional` empty: the variables are the independentVar
+// properties (a turbine's velocities/mach and atmosphere/density-altitude); otherwise the
+// arguments FGPropeller and FGPiston pass (GetValue(J), GetValue(J, Pitch)), the dimension
+// inferred from the data as for an "internal" table, and it must have one axis per argument.
+EngineTable ReadTable(const xml::Element& table, const std::string& file, const std::string& name,
+                      const std::vector<EngineTableInput>& positional) {
   EngineTable t;
-  t.table.name = file + ":" + std::to_string(table->line) + " " +
-                 (function.Attribute("name") ? *function.Attribute("name") : "table");
+  t.table.name = file + ":" + std::to_string(table.line) + " " + name;
   const xml::Element* row = nullptr;
   const xml::Element* column = nullptr;
   const xml::Element* data = nullptr;
-  for (const auto& c : table->children) {
+  for (const auto& c : table.children) {
     if (c->name == "independentVar") {
       const std::string* lookup = c->Attribute("lookup");
       const std::string l = lookup ? *lookup : "row";
@@ -122,38 +128,42 @@ EngineTable ReadEngineTable(const xml::Element& function, const std::string& fil
       data = c.get();
     }
   }
-  if (row == nullptr || data == nullptr)
-    Fail(file, *table, "needs an independentVar and tableData");
-  for (const xml::Element* v : {row, column}) {
-    if (v == nullptr) continue;
-    const std::string property = xml::Trim(v->text);
-    if (property == "velocities/mach") {
-      t.inputs.push_back(EngineTableInput::kMach);
-    } else if (property == "atmosphere/density-altitude") {
-      t.inputs.push_back(EngineTableInput::kDensityAltitudeFt);
-    } else {
-      Fail(file, *v,
-           "property '" + property +
-               "': flightsim's engine tables read velocities/mach and "
-               "atmosphere/density-altitude only");
+  if (data == nullptr) Fail(file, table, "has no tableData");
+  const std::vector<std::vector<double>> rows = DataRows(*data, file);
+  bool two_d = column != nullptr;
+  if (positional.empty()) {
+    if (row == nullptr) Fail(file, table, "needs an independentVar");
+    for (const xml::Element* v : {row, column}) {
+      if (v == nullptr) continue;
+      const std::string property = xml::Trim(v->text);
+      if (property == "velocities/mach") {
+        t.inputs.push_back(EngineTableInput::kMach);
+      } else if (property == "atmosphere/density-altitude") {
+        t.inputs.push_back(EngineTableInput::kDensityAltitudeFt);
+      } else {
+        Fail(file, *v,
+             "property '" + property +
+                 "': flightsim's engine tables read velocities/mach and "
+                 "atmosphere/density-altitude only");
+      }
     }
-    t.table.axes.push_back({property, {}, Extrapolation::kHold, Extrapolation::kHold});
+  } else {
+    t.inputs = positional;
+    two_d = rows.size() > 1 && rows[0].size() + 1 == rows[1].size() && rows[1].size() > 2;
+    if ((two_d ? 2u : 1u) != positional.size())
+      Fail(file, table,
+           "is a " + std::string(two_d ? "2" : "1") + "-D table, JSBSim looks it up with " +
+               std::to_string(positional.size()) + " argument(s) here");
   }
-  // tableData: 1-D "x y" per line; 2-D a first line of column breakpoints, then "row v1 v2 ...".
-  std::istringstream lines(data->text);
-  std::string line;
-  std::vector<std::vector<double>> rows;
-  while (std::getline(lines, line)) {
-    std::vector<double> numbers = Numbers(line, file, *data);
-    if (!numbers.empty()) rows.push_back(std::move(numbers));
-  }
+  for (std::size_t k = 0; k < (two_d ? 2u : 1u); ++k)
+    t.table.axes.push_back(
+        {k == 0 ? "row" : "column", {}, Extrapolation::kHold, Extrapolation::kHold});
   std::size_t first = 0;
-  if (column != nullptr) {
-    if (rows.empty()) Fail(file, *data, "is empty");
+  if (two_d) {
     t.table.axes[1].breakpoints = rows[0];
     first = 1;
   }
-  const std::size_t width = column != nullptr ? t.table.axes[1].breakpoints.size() + 1 : 2;
+  const std::size_t width = two_d ? t.table.axes[1].breakpoints.size() + 1 : 2;
   for (std::size_t r = first; r < rows.size(); ++r) {
     if (rows[r].size() != width)
       Fail(file, *data,
@@ -165,6 +175,31 @@ EngineTable ReadEngineTable(const xml::Element& function, const std::string& fil
   const std::string problem = TableProblem(t.table);
   if (!problem.empty()) Fail(file, *data, problem);
   return t;
+}
+
+// A <function name=NAME> of a turbine file holding one <table> of velocities/mach and
+// atmosphere/density-altitude (every turbine of JSBSim 1.3.3's fleet but two).
+EngineTable ReadEngineTable(const xml::Element& function, const std::string& file) {
+  const xml::Element* table = nullptr;
+  for (const auto& c : function.children) {
+    if (c->name == "description") continue;
+    if (c->name != "table" || table != nullptr)
+      Fail(file, *c,
+           "flightsim reads an engine function that is one <table> of velocities/mach and "
+           "atmosphere/density-altitude, not <" +
+               c->name + ">");
+    table = c.get();
+  }
+  if (table == nullptr) Fail(file, function, "holds no <table>");
+  const std::string* name = function.Attribute("name");
+  return ReadTable(*table, file, name ? *name : "table", {});
+}
+
+// The <table name=NAME> children of `e`, or nullptr.
+const xml::Element* NamedTable(const xml::Element& e, const char* name) {
+  for (const auto& c : e.children)
+    if (c->name == "table" && c->Attribute("name") && *c->Attribute("name") == name) return c.get();
+  return nullptr;
 }
 
 double Plain(const xml::Element& parent, const char* child, double fallback,
@@ -212,6 +247,141 @@ TurbineEngine ReadTurbine(const xml::Element& e, const std::string& file) {
   return t;
 }
 
+// FGPiston's constructor (src/models/propulsion/FGPiston.cpp): the file's values over its
+// defaults, then its derived ISFC, airbox and throttle impedances.
+PistonEngine ReadPiston(const xml::Element& e, const std::string& file) {
+  if (const xml::Element* boost = e.Child("numboostspeeds"))
+    if (Plain(e, "numboostspeeds", 0.0, file) > 0)
+      Fail(file, *boost, "supercharged piston engines are not supported by flightsim yet");
+  constexpr double kInHgToPa = 3386.38;            // FGJSBBase::inhgtopa
+  constexpr double kStandardPressure = 101320.73;  // FGPiston's standard_pressure
+  PistonEngine p;
+  double min_mp = ChildInJsbsimUnit(e, "minmp", Quantity::kPressureInHg, 6.5, file);
+  double max_mp = ChildInJsbsimUnit(e, "maxmp", Quantity::kPressureInHg, 28.5, file);
+  const double displacement_in3 =
+      ChildInJsbsimUnit(e, "displacement", Quantity::kVolumeIn3, 360.0, file);
+  p.max_hp = ChildInJsbsimUnit(e, "maxhp", Quantity::kPowerHp, p.max_hp, file);
+  p.static_friction_hp =
+      ChildInJsbsimUnit(e, "static-friction", Quantity::kPowerHp, p.static_friction_hp, file);
+  p.cycles = Plain(e, "cycles", p.cycles, file);
+  p.idle_rpm = Plain(e, "idlerpm", p.idle_rpm, file);
+  const double max_rpm = Plain(e, "maxrpm", 2800.0, file);
+  if (const xml::Element* bsfc = e.Child("bsfc")) {
+    // LBS/HP*HR is its only unit in JSBSim's table besides KG/KW*HR (0.6083 per LBS/HP*HR).
+    const std::string* unit = bsfc->Attribute("unit");
+    p.isfc = Plain(e, "bsfc", 0.0, file);
+    if (unit != nullptr && *unit == "KG/KW*HR") {
+      p.isfc /= 0.6083;
+    } else if (unit != nullptr && *unit != "LBS/HP*HR") {
+      Fail(file, *bsfc,
+           "unit '" + *unit +
+               "' is not a fuel consumption unit JSBSim knows (known: LBS/HP*HR, "
+               "KG/KW*HR)");
+    }
+  } else {
+    p.isfc = -1.0;
+  }
+  p.volumetric_efficiency = Plain(e, "volumetric-efficiency", p.volumetric_efficiency, file);
+  p.compression_ratio = Plain(e, "compression-ratio", p.compression_ratio, file);
+  p.stroke_in = ChildInJsbsimUnit(e, "stroke", Quantity::kLengthIn, p.stroke_in, file);
+  p.z_airbox = Plain(e, "air-intake-impedance-factor", -999.0, file);
+  p.ram_air_factor = Plain(e, "ram-air-factor", p.ram_air_factor, file);
+  p.fmep_dynamic =
+      ChildInJsbsimUnit(e, "dynamic-fmep", Quantity::kPressurePa, p.fmep_dynamic, file);
+  p.fmep_static = ChildInJsbsimUnit(e, "static-fmep", Quantity::kPressurePa, p.fmep_static, file);
+  p.peak_mean_piston_speed_fps = Plain(e, "peak-piston-speed", p.peak_mean_piston_speed_fps, file);
+  p.displacement_m3 = displacement_in3 * 0.0254 * 0.0254 * 0.0254;  // in3tom3
+  const double rated_mps = max_rpm * p.stroke_in / 360.0;
+  if (p.isfc < 0.0) {
+    const double pmep = (29.92 - max_mp) * kInHgToPa * p.volumetric_efficiency;
+    const double fmep = p.fmep_dynamic * rated_mps * 0.3048 + p.fmep_static;
+    const double hp_loss = (pmep + fmep) * p.displacement_m3 * max_rpm / (p.cycles * 22371);
+    p.isfc = (1.1 * displacement_in3 * max_rpm * p.volumetric_efficiency * (max_mp / 29.92)) /
+             (9411 * (p.max_hp + hp_loss - p.static_friction_hp));
+  }
+  if (max_mp > 29.9) max_mp = 29.9;
+  const double min_map = min_mp * kInHgToPa, max_map = max_mp * kInHgToPa;
+  if (p.z_airbox < 0.0) {
+    const double ze = p.peak_mean_piston_speed_fps / rated_mps;
+    p.z_airbox = kStandardPressure * ze / max_map - ze;
+  }
+  p.z_throttle = (p.peak_mean_piston_speed_fps / (p.idle_rpm * p.stroke_in / 360.0)) *
+                     (kStandardPressure / min_map - 1) -
+                 p.z_airbox;
+  if (!(p.isfc > 0.0) || !(p.idle_rpm > 0.0) || !(p.stroke_in > 0.0) || !(min_map > 0.0))
+    Fail(file, e, "bsfc, idlerpm, stroke and minmp must be > 0");
+  if (const xml::Element* mixture = NamedTable(e, "MIXTURE")) {
+    p.mixture_efficiency = ReadTable(*mixture, file, "MIXTURE", {EngineTableInput::kFuelAirRatio});
+  } else {
+    // FGPiston's default Mixture_Efficiency_Correlation (fuel/air ratio, efficiency).
+    GriddedTable& t = p.mixture_efficiency.table;
+    t.name = "FGPiston default MIXTURE";
+    t.axes = {{"fuel/air ratio",
+               {0.05000, 0.05137, 0.05179, 0.05430, 0.05842, 0.06312, 0.06942, 0.07786, 0.08845,
+                0.09270, 0.10120, 0.11455, 0.12158, 0.12435, 0.12500},
+               Extrapolation::kHold,
+               Extrapolation::kHold}};
+    t.values = {0.00000, 0.00862, 0.21552, 0.48276, 0.70690, 0.83621, 0.93103, 1.00000,
+                1.00000, 0.98276, 0.93103, 0.72414, 0.45690, 0.23276, 0.00000};
+    p.mixture_efficiency.inputs = {EngineTableInput::kFuelAirRatio};
+  }
+  return p;
+}
+
+// FGPropeller's constructor (src/models/propulsion/FGPropeller.cpp); `thruster` is the
+// aircraft's <thruster> element (sense, p_factor), `e` the <propeller> definition.
+Propeller ReadPropeller(const xml::Element& e, const xml::Element& thruster,
+                        const std::string& file, const std::string& aircraft_file) {
+  Propeller p;
+  p.ixx_slugft2 =
+      std::max(ChildInJsbsimUnit(e, "ixx", Quantity::kInertia, p.ixx_slugft2, file), 1e-06);
+  if (const std::string* version = e.Attribute("version")) {
+    const std::optional<double> v = xml::ParseNumber(*version);
+    if (v && *v > 1.0) p.sense_multiplier = -1.0;
+  }
+  p.diameter_ft =
+      std::max(ChildInJsbsimUnit(e, "diameter", Quantity::kLengthFt, p.diameter_ft, file), 0.001);
+  p.gear_ratio = std::max(Plain(e, "gearratio", p.gear_ratio, file), 0.001);
+  p.min_pitch = Plain(e, "minpitch", 0.0, file);
+  p.max_pitch = Plain(e, "maxpitch", 0.0, file);
+  p.min_rpm = Plain(e, "minrpm", 0.0, file);
+  if (e.Child("maxrpm")) {
+    p.max_rpm = Plain(e, "maxrpm", 0.0, file);
+    p.constant_speed = true;
+  }
+  if (e.Child("constspeed")) p.constant_speed = Plain(e, "constspeed", 0.0, file) != 0.0;
+  const bool fixed = p.min_pitch == p.max_pitch;
+  const std::vector<EngineTableInput> args =
+      fixed ? std::vector<EngineTableInput>{EngineTableInput::kAdvanceRatio}
+            : std::vector<EngineTableInput>{EngineTableInput::kAdvanceRatio,
+                                            EngineTableInput::kBladePitchDeg};
+  const xml::Element* ct = NamedTable(e, "C_THRUST");
+  const xml::Element* cp = NamedTable(e, "C_POWER");
+  if (ct == nullptr || cp == nullptr)
+    Fail(file, e, "needs C_THRUST and C_POWER tables (JSBSim refuses it too)");
+  p.c_thrust = ReadTable(*ct, file, "C_THRUST", args);
+  p.c_power = ReadTable(*cp, file, "C_POWER", args);
+  if (const xml::Element* t = NamedTable(e, "CT_MACH")) {
+    p.ct_mach = ReadTable(*t, file, "CT_MACH", {EngineTableInput::kHelicalTipMach});
+    p.has_ct_mach = true;
+  }
+  if (const xml::Element* t = NamedTable(e, "CP_MACH")) {
+    p.cp_mach = ReadTable(*t, file, "CP_MACH", {EngineTableInput::kHelicalTipMach});
+    p.has_cp_mach = true;
+  }
+  if (const xml::Element* sense = thruster.Child("sense")) {
+    const std::optional<double> v = xml::ParseNumber(xml::Trim(sense->text));
+    if (!v) Fail(aircraft_file, *sense, "expected a number");
+    p.sense = *v >= 0.0 ? 1.0 : -1.0;
+  }
+  p.p_factor = Plain(thruster, "p_factor", 0.0, aircraft_file);
+  if (p.p_factor < 0.0)
+    Fail(aircraft_file, *thruster.Child("p_factor"), "must be >= 0 (JSBSim refuses it too)");
+  p.ct_factor = Plain(e, "ct_factor", 1.0, file);
+  p.cp_factor = Plain(e, "cp_factor", 1.0, file);
+  return p;
+}
+
 // FGThruster's constructor: location and orient (or pointing) of the <thruster> element.
 Thruster ReadThrusterPlacement(const xml::Element& thruster, const std::string& file) {
   Thruster t;
@@ -223,12 +393,18 @@ Thruster ReadThrusterPlacement(const xml::Element& thruster, const std::string& 
   if (const xml::Element* pointing = thruster.Child("pointing")) {
     const Vector3<double> p = TripletInSi(*pointing, Quantity::kAngleRad, file);
     if (!(p.norm() > 0.0)) Fail(file, *pointing, "is the zero vector");
-    t.direction_B = p;  // FGThruster: mT's first column, taken as given
+    // FGThruster: mT zeroed, its first column the pointing vector as given.
+    t.transform_B = Matrix3<double>::Zero();
+    t.transform_B.col(0) = p;
   } else if (const xml::Element* orient = thruster.Child("orient")) {
-    // FGForce::UpdateCustomTransformMatrix: the first column of mT.
+    // FGForce::UpdateCustomTransformMatrix.
     const Vector3<double> a = TripletInSi(*orient, Quantity::kAngleRad, file);  // roll, pitch, yaw
-    t.direction_B = Vector3<double>(std::cos(a.y()) * std::cos(a.z()),
-                                    std::cos(a.y()) * std::sin(a.z()), -std::sin(a.y()));
+    const double cr = std::cos(a.x()), sr = std::sin(a.x());
+    const double cp = std::cos(a.y()), sp = std::sin(a.y());
+    const double cy = std::cos(a.z()), sy = std::sin(a.z());
+    t.transform_B << cp * cy, sr * sp * cy - cr * sy, cr * sp * cy + sr * sy,  //
+        cp * sy, sr * sp * sy + cr * cy, cr * sp * sy - sr * cy,               //
+        -sp, sr * cp, cr * cp;
   }
   return t;
 }
@@ -336,18 +512,28 @@ PropulsionRead ReadPropulsion(const xml::Element& propulsion, const std::string&
       Fail(engine.file, *engine.root,
            "not a JSBSim engine (legal piston_engine, turbine_engine, "
            "turboprop_engine, rocket_engine, electric_engine)");
-    if (engine.root->name != "turbine_engine")
+    Engine engine_model;
+    if (const std::string* name = engine.root->Attribute("name")) engine_model.name = *name;
+    const std::string& kind = engine.root->name;
+    if (kind != "turbine_engine" && kind != "piston_engine")
       Fail(engine.file, *engine.root,
-           "this engine kind is not supported by flightsim yet "
-           "(turbine_engine is)");
+           "this engine kind is not supported by flightsim yet (turbine_engine and "
+           "piston_engine are)");
     if (!IsOneOf(thrust.root->name, kThrusterKinds))
       Fail(thrust.file, *thrust.root,
            "not a JSBSim thruster (legal direct, propeller, nozzle, rotor)");
-    if (thrust.root->name != "direct")
-      Fail(thrust.file, *thrust.root, "a turbine_engine drives a direct thruster in flightsim");
-    Engine engine_model;
-    if (const std::string* name = engine.root->Attribute("name")) engine_model.name = *name;
-    engine_model.turbine = ReadTurbine(*engine.root, engine.file);
+    if (kind == "turbine_engine") {
+      if (thrust.root->name != "direct")
+        Fail(thrust.file, *thrust.root, "a turbine_engine drives a direct thruster in flightsim");
+      engine_model.kind = EngineKind::kTurbine;
+      engine_model.turbine = ReadTurbine(*engine.root, engine.file);
+    } else {
+      if (thrust.root->name != "propeller")
+        Fail(thrust.file, *thrust.root, "a piston_engine drives a propeller in flightsim");
+      engine_model.kind = EngineKind::kPiston;
+      engine_model.piston = ReadPiston(*engine.root, engine.file);
+      engine_model.propeller = ReadPropeller(*thrust.root, *thruster, thrust.file, aircraft_file);
+    }
     engine_model.thruster = ReadThrusterPlacement(*thruster, aircraft_file);
     out.propulsion.engines.push_back(std::move(engine_model));
     out.sources.push_back(std::move(source));

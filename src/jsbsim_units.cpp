@@ -126,19 +126,25 @@ const QuantityUnits& UnitsOf(Quantity q) {
   throw InputError(file + ":" + std::to_string(e.line) + ": " + e.name + ": " + what);
 }
 
-// The factor from the unit attribute of `e` (none: 1) to SI.
-double UnitFactorToSi(const xml::Element& e, const QuantityUnits& u, const std::string& file) {
+// The factor from the unit attribute of `e` (none: 1) to the internal unit.
+double UnitFactorToInternal(const xml::Element& e, const QuantityUnits& u,
+                            const std::string& file) {
   const std::string* unit = e.Attribute("unit");
-  if (unit == nullptr) return u.internal_to_si;
+  if (unit == nullptr) return 1.0;
   std::string known;
   for (const UnitFactor& f : u.accepted) {
     if (f.unit.empty()) continue;
-    if (f.unit == *unit) return f.to_internal * u.internal_to_si;
+    if (f.unit == *unit) return f.to_internal;
     known += (known.empty() ? "" : ", ") + std::string(f.unit);
   }
   Fail(e, file,
        "unit '" + *unit + "' is not a " + std::string(u.word) +
            " unit JSBSim knows (known: " + known + ")");
+}
+
+// The factor from the unit attribute of `e` to SI.
+double UnitFactorToSi(const xml::Element& e, const QuantityUnits& u, const std::string& file) {
+  return UnitFactorToInternal(e, u, file) * u.internal_to_si;
 }
 
 double NumberOf(const xml::Element& e, const std::string& file) {
@@ -153,6 +159,17 @@ double NumberOf(const xml::Element& e, const std::string& file) {
 double ValueInSi(const xml::Element& e, Quantity q, const std::string& file) {
   const double factor = UnitFactorToSi(e, UnitsOf(q), file);
   return NumberOf(e, file) * factor;
+}
+
+double ValueInJsbsimUnit(const xml::Element& e, Quantity q, const std::string& file) {
+  const double factor = UnitFactorToInternal(e, UnitsOf(q), file);
+  return NumberOf(e, file) * factor;
+}
+
+double ChildInJsbsimUnit(const xml::Element& parent, const char* child, Quantity q, double fallback,
+                         const std::string& file) {
+  const xml::Element* c = parent.Child(child);
+  return c == nullptr ? fallback : ValueInJsbsimUnit(*c, q, file);
 }
 
 double SiPerInternalUnit(Quantity q) { return UnitsOf(q).internal_to_si; }

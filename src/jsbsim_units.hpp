@@ -42,6 +42,14 @@ enum class Quantity {
 // the text is not one number or the unit is not one JSBSim converts to the quantity's unit.
 double ValueInSi(const xml::Element& e, Quantity q, const std::string& file);
 
+// The value of `e` in the quantity's internal JSBSim unit (FT, IN, LBS, HP, ...), as JSBSim's
+// FindElementValueAsNumberConvertTo returns it: for the engine models that keep JSBSim's units.
+double ValueInJsbsimUnit(const xml::Element& e, Quantity q, const std::string& file);
+
+// The same for `parent`'s child `child`, or `fallback` (in the internal unit) when there is none.
+double ChildInJsbsimUnit(const xml::Element& parent, const char* child, Quantity q, double fallback,
+                         const std::string& file);
+
 // SI per internal unit of `q` (0.45359237 for kWeight: kg per LBS).
 double SiPerInternalUnit(Quantity q);
 

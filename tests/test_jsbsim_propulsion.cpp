@@ -44,8 +44,22 @@ std::string Aircraft(const std::string& name) {
   return kRoot + "/aircraft/" + name + "/" + name + ".xml";
 }
 
-EngineAirData<double> Air(double mach, double density_altitude_ft) {
-  return {mach, density_altitude_ft * kFt};
+// A turbine's thrust reads Mach and the density altitude only; the rest are placeholders.
+EngineConditions<double> Air(double mach, double density_altitude_ft) {
+  return {mach,
+          density_altitude_ft * kFt,
+          101325.0,
+          288.15,
+          1.225,
+          340.3,
+          Vector3<double>(mach * 340.3, 0, 0),
+          Vector3<double>::Zero()};
+}
+
+const Vector3<double> kCg = Vector3<double>::Zero();
+
+double Thrust(const Engine& e, const EngineConditions<double>& c, double throttle) {
+  return EngineAt(e, c, throttle, kCg).thrust;
 }
 
 TEST(JsbsimPropulsion, Reads737EnginesThrustersAndTanks) {
@@ -65,7 +79,7 @@ TEST(JsbsimPropulsion, Reads737EnginesThrustersAndTanks) {
   EXPECT_DOUBLE_EQ(e.thruster.location_S.x(), 540 * kIn);
   EXPECT_DOUBLE_EQ(e.thruster.location_S.y(), -193 * kIn);
   EXPECT_DOUBLE_EQ(e.thruster.location_S.z(), -40 * kIn);
-  EXPECT_EQ(e.thruster.direction_B, Vector3<double>::UnitX());
+  EXPECT_EQ(e.thruster.transform_B, Matrix3<double>::Identity());
   // Three tanks: 10000, 10000 LBS in the wings (capacity 10200), the centre tank.
   ASSERT_EQ(r.tanks.size(), 3u);
   EXPECT_DOUBLE_EQ(r.tanks[0].mass, 10000 * 0.45359237);
@@ -123,9 +137,9 @@ TEST(JsbsimPropulsion, SearchFoldersInJsbsimsOrder) {
 TEST(JsbsimPropulsion, TurbineThrustAtATablePointByHand) {
   const PropulsionRead r = ReadAircraft(Aircraft("737"));
   const Engine& e = r.propulsion.engines[0];
-  EXPECT_NEAR(EngineThrust(e, Air(0.4, 10000.0), 0.5), 3353.3568 * kLbf, 1e-9);
+  EXPECT_NEAR(Thrust(e, Air(0.4, 10000.0), 0.5), 3353.3568 * kLbf, 1e-9);
   // Throttle 0: the idle thrust alone, 40 x 0.96 lbf.
-  EXPECT_NEAR(EngineThrust(e, Air(0.4, 10000.0), 0.0), 38.4 * kLbf, 1e-9);
+  EXPECT_NEAR(Thrust(e, Air(0.4, 10000.0), 0.0), 38.4 * kLbf, 1e-9);
 }
 
 // J79 of the F-4N at Mach 0.9, 20000 ft, full throttle (augmented, augmethod 1): MaxThrust 15800
@@ -134,8 +148,8 @@ TEST(JsbsimPropulsion, TurbineThrustAtATablePointByHand) {
 TEST(JsbsimPropulsion, AugmentedTurbineAtFullThrottle) {
   const PropulsionRead r = ReadAircraft(Aircraft("F4N"));
   const Engine& e = r.propulsion.engines[0];
-  EXPECT_NEAR(EngineThrust(e, Air(0.9, 20000.0), 1.0), 10794.56 * kLbf, 1e-8);
-  EXPECT_LT(EngineThrust(e, Air(0.9, 20000.0), 0.99), 10000.0 * kLbf);
+  EXPECT_NEAR(Thrust(e, Air(0.9, 20000.0), 1.0), 10794.56 * kLbf, 1e-8);
+  EXPECT_LT(Thrust(e, Air(0.9, 20000.0), 0.99), 10000.0 * kLbf);
 }
 
 TEST(JsbsimPropulsion, LoadsAboutTheCgInBodyAxes) {
@@ -143,7 +157,7 @@ TEST(JsbsimPropulsion, LoadsAboutTheCgInBodyAxes) {
   // (x forward, z down); with F = (T, 0, 0) each, M = r x F = (0, r_z T, -r_y T): the yaws
   // cancel, the pitch moments add to 2 x 5 in x T.
   const PropulsionRead r = ReadAircraft(Aircraft("737"));
-  const double t = EngineThrust(r.propulsion.engines[0], Air(0.4, 10000.0), 0.5);
+  const double t = Thrust(r.propulsion.engines[0], Air(0.4, 10000.0), 0.5);
   const Vector3<double> cg(600 * kIn, 0.0, -35 * kIn);
   const PropulsionLoads<double> l =
       ComputePropulsionLoads(r.propulsion, Air(0.4, 10000.0), 0.5, cg);
@@ -169,10 +183,10 @@ TEST(JsbsimPropulsion, ThrustLinePitchedUpTiltsTheForceUp) {
       xml + "</engine></propulsion>";
   const PropulsionRead r = ReadPropulsion(*xml::ReadTree(engine, "t.xml"), "/nowhere/t.xml");
   ASSERT_EQ(r.propulsion.engines.size(), 1u);
-  const Vector3<double> d = r.propulsion.engines[0].thruster.direction_B;
+  const Vector3<double> d = r.propulsion.engines[0].thruster.transform_B.col(0);
   EXPECT_NEAR(d.x(), std::sqrt(3.0) / 2, 1e-15);
   EXPECT_NEAR(d.z(), -0.5, 1e-15);
-  EXPECT_NEAR(EngineThrust(r.propulsion.engines[0], Air(0.5, 0.0), 1.0), 1000 * kLbf, 1e-9);
+  EXPECT_NEAR(Thrust(r.propulsion.engines[0], Air(0.5, 0.0), 1.0), 1000 * kLbf, 1e-9);
 }
 
 TEST(JsbsimPropulsion, JetDerivativeOfThrustWithThrottle) {
@@ -180,16 +194,25 @@ TEST(JsbsimPropulsion, JetDerivativeOfThrustWithThrottle) {
   // 2 x 13812.32 x 0.5 x 0.96 = 13259.8272 lbf.
   using J = ceres::Jet<double, 1>;
   const PropulsionRead r = ReadAircraft(Aircraft("737"));
-  const EngineAirData<J> air{J(0.4), J(10000.0 * kFt)};
-  const J t = EngineThrust(r.propulsion.engines[0], air, J(0.5, 0));
+  const EngineConditions<J> air{J(0.4),
+                                J(10000.0 * kFt),
+                                J(69681.7),
+                                J(268.338),
+                                J(0.904637),
+                                J(328.384),
+                                Vector3<J>(J(131.4), J(0), J(0)),
+                                Vector3<J>::Zero()};
+  const J t =
+      EngineAt(r.propulsion.engines[0], air, J(0.5, 0), Vector3<J>(Vector3<J>::Zero())).thrust;
   EXPECT_NEAR(t.v[0], 13259.8272 * kLbf, 1e-8);
 }
 
 // JSBSim 1.3.3 itself (scripts/jsbsim_propulsion_compare.py): engine[0]/thrust-lbs after 60 s
-// held at the condition with the engines running (FGTurbine::Run, spools settled: N2 printed
-// 80.000000 etc.), at JSBSim's own Mach and density altitude at that instant (printed to 1e-9
-// and 1e-6 ft). Tolerance 1e-8 relative: the printed thrust has 6 decimals (2e-10 of 3000 lbf)
-// and the printed air data move the thrust by under 1e-9 of itself (0.5 lbf/ft x 1e-6 ft).
+// at the condition with the state frozen and the engines running (FGTurbine::Run, spools
+// settled: N2 printed 80.000000 etc.), at JSBSim's own Mach and density altitude (printed to
+// 1e-9 and 1e-6 ft). Tolerance 1e-8 relative: the printed thrust has 6 decimals (2e-10 of 2500
+// lbf) and the printed air data move it by under 1e-9 of itself (0.5 lbf/ft x 1e-6 ft); the
+// differences seen are 1e-7 to 5e-7 lbf.
 struct JsbsimPoint {
   const char* aircraft;
   double mach, density_altitude_ft, throttle, thrust_lbf;
@@ -197,20 +220,108 @@ struct JsbsimPoint {
 
 TEST(JsbsimPropulsion, ThrustEqualsJsbsimsOwn) {
   const JsbsimPoint points[] = {
-      {"737", 0.200002968, 4.316462, 0.3, 2494.706912},
-      {"737", 0.400023715, 10016.074722, 0.5, 3352.580411},
-      {"737", 0.780175391, 30052.068231, 0.85, 5971.159186},
-      {"737", 0.800189098, 35052.395828, 1.0, 7035.112366},
-      {"F4N", 0.900269876, 20075.352867, 0.9, 4984.890026},
-      {"F4N", 0.900269927, 20075.367324, 1.0, 10778.920527},
-      {"F4N", 0.500046364, 5026.055049, 0.6, 2966.143133},
+      {"737", 0.199999999, -0.001191, 0.3, 2495.013051},
+      {"737", 0.400000000, 10000.000000, 0.5, 3353.356800},
+      {"737", 0.780000000, 30000.000000, 0.85, 5978.630963},
+      {"737", 0.800000000, 35000.000000, 1, 7046.273280},
+      {"F4N", 0.900000000, 20000.000000, 0.9, 4993.650000},
+      {"F4N", 0.900000000, 20000.000000, 1, 10794.560000},
+      {"F4N", 0.500000000, 5000.000000, 0.6, 2968.297862},
   };
   for (const JsbsimPoint& p : points) {
     const PropulsionRead r = ReadAircraft(Aircraft(p.aircraft));
     const double t =
-        EngineThrust(r.propulsion.engines[0], Air(p.mach, p.density_altitude_ft), p.throttle);
+        Thrust(r.propulsion.engines[0], Air(p.mach, p.density_altitude_ft), p.throttle);
     EXPECT_NEAR(t / kLbf, p.thrust_lbf, 1e-8 * p.thrust_lbf)
         << p.aircraft << " M " << p.mach << " throttle " << p.throttle;
+  }
+}
+
+// Piston engines with propellers against JSBSim 1.3.3 (the same script: mixture 1, advance 1,
+// 60 s at the frozen condition; JSBSim's rpm, manifold pressure and thrust are constant to every
+// printed digit from 30 s on). The conditions are JSBSim's own (printed: P psf, T R, rho
+// slug/ft^3, a ft/s, u ft/s, Mach, CG in) turned to SI by the exact factors. Tolerances: 1e-8
+// relative on thrust, rpm, J, C_T, induced velocity and the roll moment (the propeller's
+// torque), against the 6 to 9 printed digits (differences seen: under 2e-9 relative); pitch
+// and yaw moments carry the arm from the CG, printed to 1e-6 in: 2 x 5e-7 in x thrust (a few
+// 1e-5 lbf ft).
+struct PistonPoint {
+  const char* aircraft;
+  double mach, p_psf, t_r, rho_slugft3, a_fps, u_fps, throttle;
+  Vector3<double> cg_in;
+  double thrust_lbf, rpm, advance_ratio, thrust_coefficient, induced_fps, l_lbfft, m_lbfft, n_lbfft;
+};
+
+TEST(JsbsimPropulsion, PistonPropellerEqualsJsbsimsOwn) {
+  const PistonPoint points[] = {
+      {"c172p", 0.150000000, 1760.881378369, 500.843473790, 0.002048187977, 1097.094813635,
+       164.564222045, 0.8, Vector3<double>(42.109982, -1.341105, 37.728378), 301.901881,
+       2436.008531, 0.648526683, 0.058603132, 13.491497773, -248.776209, 279.973194, -33.740182},
+      {"c172p", 0.120000000, 1967.701380373, 511.538363899, 0.002240901209, 1108.746488764,
+       133.049578652, 1, Vector3<double>(42.106345, -1.341456, 37.722705), 500.811652, 2798.849909,
+       0.456357431, 0.067309277, 23.296225977, -414.871736, 464.198347, -55.984746},
+      {"pa28", 0.150000000, 1827.756795052, 504.408095353, 0.002110950696, 1100.992033318,
+       165.148804998, 0.9, Vector3<double>(87.834773, -0.873369, 0.000000), 367.437433, 2700.000000,
+       0.524281921, 0.035800420, 12.714601282, -284.477456, 0.000000, -26.742363},
+  };
+  const double psf = kLbf / (kFt * kFt), slugft3 = kLbf / kFt / (kFt * kFt * kFt);
+  const double lbfft = kLbf * kFt;
+  for (const PistonPoint& p : points) {
+    const PropulsionRead r = ReadAircraft(Aircraft(p.aircraft));
+    ASSERT_EQ(r.propulsion.engines[0].kind, EngineKind::kPiston);
+    const EngineConditions<double> c{p.mach,
+                                     0.0,  // not read by a piston engine
+                                     p.p_psf * psf,
+                                     p.t_r / 1.8,
+                                     p.rho_slugft3 * slugft3,
+                                     p.a_fps * kFt,
+                                     Vector3<double>(p.u_fps * kFt, 0, 0),
+                                     Vector3<double>::Zero()};
+    const EngineOutput<double> o =
+        EngineAt(r.propulsion.engines[0], c, p.throttle, Vector3<double>(p.cg_in * kIn));
+    EXPECT_NEAR(o.thrust / kLbf, p.thrust_lbf, 1e-8 * p.thrust_lbf) << p.aircraft;
+    EXPECT_NEAR(o.rpm, p.rpm, 1e-8 * p.rpm) << p.aircraft;
+    EXPECT_NEAR(o.advance_ratio, p.advance_ratio, 1e-8 * p.advance_ratio) << p.aircraft;
+    EXPECT_NEAR(o.thrust_coefficient, p.thrust_coefficient, 1e-8 * p.thrust_coefficient)
+        << p.aircraft;
+    EXPECT_NEAR(o.induced_velocity / kFt, p.induced_fps, 1e-8 * p.induced_fps) << p.aircraft;
+    EXPECT_NEAR(o.moment_B.x() / lbfft, p.l_lbfft, 1e-8 * std::fabs(p.l_lbfft)) << p.aircraft;
+    ASSERT_EQ(r.propulsion.engines.size(), 1u);  // JSBSim's moments are the sum over engines
+    const double arm_digits = 2 * 5e-7 / 12 * p.thrust_lbf;  // lbf ft
+    EXPECT_NEAR(o.moment_B.y() / lbfft, p.m_lbfft, arm_digits) << p.aircraft;
+    EXPECT_NEAR(o.moment_B.z() / lbfft, p.n_lbfft, arm_digits) << p.aircraft;
+  }
+}
+
+// The power balance is solved in double and carried to the Jet by one Newton step: its
+// derivatives are the implicit ones. Against central differences of the double thrust (step
+// 1e-6 in throttle, 1e-4 m/s in speed; truncation and rounding well below the 1e-6 relative
+// tolerance), on the fixed-pitch c172p and the governed pa28.
+TEST(JsbsimPropulsion, PistonJetDerivativesMatchCentralDifferences) {
+  using J = ceres::Jet<double, 2>;
+  for (const char* name : {"c172p", "pa28"}) {
+    const PropulsionRead r = ReadAircraft(Aircraft(name));
+    const Engine& e = r.propulsion.engines[0];
+    const auto cond = [](auto u) {
+      using S = decltype(u);
+      return EngineConditions<S>{S(0.15),
+                                 S(1524.0),
+                                 S(84307.0),
+                                 S(278.24),
+                                 S(1.0555),
+                                 S(334.4),
+                                 Vector3<S>(u, S(0), S(0)),
+                                 Vector3<S>::Zero()};
+    };
+    const Vector3<double> cg = Vector3<double>::Zero();
+    const double thr = 0.7, u = 50.0;
+    const J t = EngineAt(e, cond(J(u, 1)), J(thr, 0), Vector3<J>(cg.cast<J>())).thrust;
+    const auto f = [&](double th, double uu) { return EngineAt(e, cond(uu), th, cg).thrust; };
+    const double d_thr = (f(thr + 1e-6, u) - f(thr - 1e-6, u)) / 2e-6;
+    const double d_u = (f(thr, u + 1e-4) - f(thr, u - 1e-4)) / 2e-4;
+    EXPECT_NEAR(t.a, f(thr, u), 1e-9 * t.a) << name;
+    EXPECT_NEAR(t.v[0], d_thr, 1e-6 * std::fabs(d_thr)) << name;
+    EXPECT_NEAR(t.v[1], d_u, 1e-6 * std::fabs(d_u)) << name;
   }
 }
 
@@ -246,9 +357,9 @@ TEST(JsbsimPropulsion, MissingThrusterFileNamesFileElementAndLine) {
 }
 
 TEST(JsbsimPropulsion, UnsupportedEngineKindIsAnError) {
-  const std::string e = ErrorOf("<propulsion><engine>\n<piston_engine name=\"p\"/>" + kDirect +
+  const std::string e = ErrorOf("<propulsion><engine>\n<rocket_engine name=\"p\"/>" + kDirect +
                                 "</engine></propulsion>");
-  EXPECT_NE(e.find("t.xml:2: piston_engine: this engine kind is not supported"), std::string::npos)
+  EXPECT_NE(e.find("t.xml:2: rocket_engine: this engine kind is not supported"), std::string::npos)
       << e;
 }
 
