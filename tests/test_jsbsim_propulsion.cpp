@@ -363,6 +363,26 @@ TEST(JsbsimPropulsion, UnsupportedEngineKindIsAnError) {
       << e;
 }
 
+TEST(JsbsimPropulsion, PistonInputsFlightsimDoesNotModelAreErrors) {
+  const std::string boost = ErrorOf(
+      "<propulsion><engine><piston_engine name=\"p\">\n<numboostspeeds>1</numboostspeeds>"
+      "</piston_engine><thruster><location><x>0</x></location><propeller/></thruster></engine>"
+      "</propulsion>");
+  EXPECT_NE(boost.find("t.xml:2: numboostspeeds: supercharged piston engines are not supported"),
+            std::string::npos)
+      << boost;
+  const std::string tables = ErrorOf(
+      "<propulsion><engine><piston_engine name=\"p\"/><thruster><location><x>0</x></location>"
+      "\n<propeller><diameter>6</diameter></propeller></thruster></engine></propulsion>");
+  EXPECT_NE(tables.find("t.xml:2: propeller: needs C_THRUST and C_POWER tables"), std::string::npos)
+      << tables;
+  const std::string direct = ErrorOf(
+      "<propulsion><engine><piston_engine name=\"p\"/>\n<thruster><location><x>0</x>"
+      "</location><direct/></thruster></engine></propulsion>");
+  EXPECT_NE(direct.find("t.xml:2: direct: a piston_engine drives a propeller"), std::string::npos)
+      << direct;
+}
+
 TEST(JsbsimPropulsion, BadTablesAndValuesAreErrors) {
   const auto turbine = [](const std::string& idle_data) {
     return "<propulsion><engine><turbine_engine>\n<function name=\"IdleThrust\"><table>"

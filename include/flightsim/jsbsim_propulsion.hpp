@@ -1,7 +1,8 @@
 // JSBSim engines at their steady state: thrust of each engine and the force and moment of all of
 // them about the CG in body axes, templated on the scalar (double for simulation, ceres::Jet for
 // trim). Read from the files by src/jsbsim_propulsion_read.cpp; the definitions reproduced are
-// JSBSim's (src/models/propulsion/FGTurbine.cpp, FGThruster.cpp, FGForce.cpp), cited below.
+// JSBSim's (src/models/propulsion/FGTurbine.cpp, FGPiston.cpp, FGPropeller.cpp, FGThruster.cpp,
+// FGForce.cpp), cited below. No allocation: the engine's data are read once, by the loader.
 #pragma once
 
 #include <algorithm>
