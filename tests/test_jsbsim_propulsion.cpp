@@ -202,8 +202,7 @@ TEST(JsbsimPropulsion, JetDerivativeOfThrustWithThrottle) {
                                 J(328.384),
                                 Vector3<J>(J(131.4), J(0), J(0)),
                                 Vector3<J>::Zero()};
-  const J t =
-      EngineAt(r.propulsion.engines[0], air, J(0.5, 0), Vector3<J>(Vector3<J>::Zero())).thrust;
+  const J t = EngineAt(r.propulsion.engines[0], air, J(0.5, 0), Vector3<double>::Zero()).thrust;
   EXPECT_NEAR(t.v[0], 13259.8272 * kLbf, 1e-8);
 }
 
@@ -315,7 +314,7 @@ TEST(JsbsimPropulsion, PistonJetDerivativesMatchCentralDifferences) {
     };
     const Vector3<double> cg = Vector3<double>::Zero();
     const double thr = 0.7, u = 50.0;
-    const J t = EngineAt(e, cond(J(u, 1)), J(thr, 0), Vector3<J>(cg.cast<J>())).thrust;
+    const J t = EngineAt(e, cond(J(u, 1)), J(thr, 0), cg).thrust;
     const auto f = [&](double th, double uu) { return EngineAt(e, cond(uu), th, cg).thrust; };
     const double d_thr = (f(thr + 1e-6, u) - f(thr - 1e-6, u)) / 2e-6;
     const double d_u = (f(thr, u + 1e-4) - f(thr, u - 1e-4)) / 2e-4;

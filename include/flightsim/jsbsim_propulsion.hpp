@@ -99,6 +99,10 @@ struct PistonEngine {
   double fmep_static = 46500.0;   // Pa
   double stroke_in = 4.375;
   EngineTable mixture_efficiency;  // MIXTURE: efficiency of the fuel/air ratio
+  // The mixture lever 0..1 (fcs/mixture-cmd-norm; FGPiston's thi_sea_level = 1.3 mixture). 1 is
+  // full rich, as JSBSim's trims start: too rich above about 8000 ft, where the MIXTURE table's
+  // efficiency falls to 0 and the engine stops.
+  double mixture = 1.0;
 };
 
 // FGPropeller (src/models/propulsion/FGPropeller.cpp), in its units (ft, rpm, degrees of pitch).
@@ -312,11 +316,11 @@ struct EngineOutput {
 // (FGPiston stops there).
 template <typename T>
 EngineOutput<T> EngineAt(const Engine& e, const EngineConditions<T>& c, const T& throttle,
-                         const Vector3<T>& cg_S) {
+                         const Vector3<double>& cg_S) {
   using namespace propulsion_detail;
   using std::atan2;
   using std::sqrt;
-  const Vector3<T> r_B = StructuralToBody(e.thruster.location_S, cg_S);  // m
+  const Vector3<T> r_B = StructuralToBody(e.thruster.location_S, cg_S).template cast<T>();  // m
   const Vector3<T> dir = e.thruster.transform_B.col(0).template cast<T>();
   EngineOutput<T> out{T(0), Vector3<T>::Zero(), Vector3<T>::Zero(), T(0), T(0), T(0), T(0)};
   if (e.kind == EngineKind::kTurbine) {
@@ -357,7 +361,10 @@ EngineOutput<T> EngineAt(const Engine& e, const EngineConditions<T>& c, const T&
     if (!(g(lo) > 0.0))
       throw NoSolutionError("piston engine '" + e.name + "' at throttle " + FormatNumber(thr) +
                             ": its power does not turn the propeller at 80 % of idle rpm (" +
-                            FormatNumber(0.8 * e.piston.idle_rpm) + "): the engine stops");
+                            FormatNumber(0.8 * e.piston.idle_rpm) +
+                            "): the engine stops (fuel/air ratio " +
+                            FormatNumber(1.3 * e.piston.mixture * 101325.0 / av.p_amb_pa / 14.7) +
+                            " at mixture " + FormatNumber(e.piston.mixture) + ")");
     double hi = 2.0 * lo;
     for (int i = 0; i < 60 && g(hi) > 0.0; ++i) hi *= 2.0;
     return Bisect(g, lo, hi);
@@ -448,7 +455,7 @@ EngineOutput<T> EngineAt(const Engine& e, const EngineConditions<T>& c, const T&
 // about the CG (`cg_S`, structural frame, m), body axes: FGForce::GetBodyForces, M = r x F.
 template <typename T>
 PropulsionLoads<T> ComputePropulsionLoads(const Propulsion& p, const EngineConditions<T>& c,
-                                          const T& throttle, const Vector3<T>& cg_S) {
+                                          const T& throttle, const Vector3<double>& cg_S) {
   PropulsionLoads<T> loads{Vector3<T>::Zero(), Vector3<T>::Zero()};
   for (const Engine& e : p.engines) {
     const EngineOutput<T> o = EngineAt(e, c, throttle, cg_S);
