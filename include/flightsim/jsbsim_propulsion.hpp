@@ -100,7 +100,7 @@ struct PistonEngine {
   double stroke_in = 4.375;
   EngineTable mixture_efficiency;  // MIXTURE: efficiency of the fuel/air ratio
   // The mixture lever 0..1 (fcs/mixture-cmd-norm; FGPiston's thi_sea_level = 1.3 mixture). 1 is
-  // full rich, as JSBSim's trims start: too rich above about 8000 ft, where the MIXTURE table's
+  // full rich, as JSBSim's trims start: too rich above about 9500 ft, where the MIXTURE table's
   // efficiency falls to 0 and the engine stops.
   double mixture = 1.0;
 };
