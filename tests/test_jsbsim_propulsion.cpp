@@ -324,6 +324,38 @@ TEST(JsbsimPropulsion, PistonJetDerivativesMatchCentralDifferences) {
   }
 }
 
+// At 14764 ft (4500 m; JSBSim's air there: 1206.181096606 psf, 466.056459751 R, 0.001507702715
+// slug/ft^3, 1058.308826835 ft/s; u 158.746324025 ft/s) full rich gives fuel/air
+// 1.3 x 101325 / (1206.18 x 47.88) / 14.7 = 0.155, beyond the MIXTURE table's 0.125 where its
+// efficiency is 0: the engine stops, in JSBSim (rpm 0) as here. Leaned to 0.6 it runs; JSBSim
+// (the comparison script's method, mixture 0.6): 302.605954 lbf at 2739.593490 rpm, tolerance
+// 1e-8 relative as above.
+TEST(JsbsimPropulsion, FullRichPistonEngineStopsHighUpAndRunsLeaned) {
+  const PropulsionRead r = ReadAircraft(Aircraft("c172p"));
+  Engine e = r.propulsion.engines[0];
+  const double psf = kLbf / (kFt * kFt), slugft3 = kLbf / kFt / (kFt * kFt * kFt);
+  const EngineConditions<double> c{158.746324025 / 1058.308826835,
+                                   4500.0,
+                                   1206.181096606 * psf,
+                                   466.056459751 / 1.8,
+                                   0.001507702715 * slugft3,
+                                   1058.308826835 * kFt,
+                                   Vector3<double>(158.746324025 * kFt, 0, 0),
+                                   Vector3<double>::Zero()};
+  try {
+    EngineAt(e, c, 1.0, kCg);
+    ADD_FAILURE() << "no error";
+  } catch (const NoSolutionError& err) {
+    EXPECT_NE(std::string(err.what()).find("the engine stops (fuel/air ratio 0.155"),
+              std::string::npos)
+        << err.what();
+  }
+  e.piston.mixture = 0.6;
+  const EngineOutput<double> o = EngineAt(e, c, 1.0, kCg);
+  EXPECT_NEAR(o.thrust / kLbf, 302.605954, 1e-8 * 302.605954);
+  EXPECT_NEAR(o.rpm, 2739.593490, 1e-8 * 2739.593490);
+}
+
 // Bad inputs: one line naming the file, the element and its line.
 std::string ErrorOf(const std::string& propulsion, const std::string& file = "/nowhere/t.xml") {
   try {

@@ -199,7 +199,7 @@ struct EngineAir {
   Vector3<T> local_fps;  // the local air velocity in the thruster's axes (mT^T), ft/s
 };
 
-// FGPiston::Calculate at engine speed `rpm`, mixture 1, magnetos both (doMAP, doAirFlow,
+// FGPiston::Calculate at engine speed `rpm`, the mixture setting, magnetos both (doMAP, doAirFlow,
 // doFuelFlow, doEnginePower): the shaft power in ft lbf/s, and whether FGPiston keeps running
 // (indicated power >= 0.125 hp).
 template <typename T>
@@ -216,8 +216,8 @@ T PistonPower(const PistonEngine& e, const T& rpm, const T& throttle, const Engi
   const T ve = (gamma - 1.0) / gamma +
                (e.compression_ratio - mratio) / (gamma * (e.compression_ratio - 1.0));
   const T v_dot_air = e.displacement_m3 * (rpm / 60.0) / 2.0 * e.volumetric_efficiency * ve;
-  const T m_dot_air = v_dot_air * map / (287.3 * a.t_amb_k);  // R_air = 287.3
-  const T equivalence_ratio = 1.3 * 101325.0 / a.p_amb_pa;    // thi_sea_level = 1.3 mixture
+  const T m_dot_air = v_dot_air * map / (287.3 * a.t_amb_k);            // R_air = 287.3
+  const T equivalence_ratio = 1.3 * e.mixture * 101325.0 / a.p_amb_pa;  // thi_sea_level
   const T m_dot_fuel = m_dot_air * equivalence_ratio / 14.7;
   const T fuel_flow_pph = m_dot_fuel * 2.2046 * 3600.0;
   T x[kNumEngineTableInputs]{};
@@ -310,7 +310,8 @@ struct EngineOutput {
 // where the engine's power equals the power the propeller absorbs (FGPropeller::Calculate's
 // ExcessTorque = 0): a fixed-pitch propeller at the rpm of that balance, a constant-speed one at
 // the governed rpm MinRPM + advance (MaxRPM - MinRPM) with the pitch of the balance (the
-// governor's Pitch -= dRPM dt settled), or at a pitch limit and the rpm of the balance there.
+// governor's Pitch -= dRPM dt settled), or at a pitch limit and the rpm of the balance there
+// (of several balances, the one JSBSim's rpm reaches from its start at twice the idle rpm).
 // The balance is found by bisection on the values and one Newton step in T, so a Jet carries
 // the implicit derivatives. NoSolutionError when the engine cannot keep 80 % of its idle rpm
 // (FGPiston stops there).
@@ -354,19 +355,26 @@ EngineOutput<T> EngineAt(const Engine& e, const EngineConditions<T>& c, const T&
       return PowerExcess(e, rps, pitch, thr, av, &running);
     };
   };
-  // The rps of the power balance at a fixed pitch, bracketed from 80 % idle upwards.
+  // The rps of the power balance at a fixed pitch: the one JSBSim's rpm settles at from its
+  // start at twice the idle rpm (FGPiston::InitRunning), found by stepping from there (upwards
+  // while the engine has power to spare, downwards while it has not) and bisecting the step.
   const auto balance_rps = [&](double pitch) {
-    const double lo = 0.8 * e.piston.idle_rpm / (60.0 * p.gear_ratio);
+    const double to_rps = 1.0 / (60.0 * p.gear_ratio);
+    const double stop = 0.8 * e.piston.idle_rpm * to_rps, start = 2.0 * e.piston.idle_rpm * to_rps;
     const auto g = excess_at_rpm(pitch);
-    if (!(g(lo) > 0.0))
-      throw NoSolutionError("piston engine '" + e.name + "' at throttle " + FormatNumber(thr) +
-                            ": its power does not turn the propeller at 80 % of idle rpm (" +
-                            FormatNumber(0.8 * e.piston.idle_rpm) +
-                            "): the engine stops (fuel/air ratio " +
-                            FormatNumber(1.3 * e.piston.mixture * 101325.0 / av.p_amb_pa / 14.7) +
-                            " at mixture " + FormatNumber(e.piston.mixture) + ")");
-    double hi = 2.0 * lo;
-    for (int i = 0; i < 60 && g(hi) > 0.0; ++i) hi *= 2.0;
+    double lo = start, hi = start;
+    if (g(start) > 0.0) {
+      for (int i = 0; i < 100 && g(hi) > 0.0; ++i) lo = hi, hi *= 1.1;
+    } else {
+      for (int i = 1; i <= 64 && !(g(lo) > 0.0); ++i) hi = lo, lo = start - (start - stop) * i / 64;
+      if (!(g(lo) > 0.0))
+        throw NoSolutionError("piston engine '" + e.name + "' at throttle " + FormatNumber(thr) +
+                              ": its power does not turn the propeller above 80 % of idle rpm (" +
+                              FormatNumber(0.8 * e.piston.idle_rpm) +
+                              "): the engine stops (fuel/air ratio " +
+                              FormatNumber(1.3 * e.piston.mixture * 101325.0 / av.p_amb_pa / 14.7) +
+                              " at mixture " + FormatNumber(e.piston.mixture) + ")");
+    }
     return Bisect(g, lo, hi);
   };
   double rps0 = 0.0, pitch0 = p.min_pitch;
