@@ -5,6 +5,7 @@
 
 #include "aircraft_read.hpp"
 #include "flightsim/errors.hpp"
+#include "jsbsim_aircraft_read.hpp"
 #include "yaml_reader.hpp"
 
 namespace flightsim {
@@ -27,9 +28,10 @@ LoadedAircraft ParseAircraft(const std::string& text, const std::string& file_na
   return loaded;
 }
 
-LoadedAircraft LoadAircraft(const std::string& path) {
-  const std::string text =
-      detail::ReadBoundedFile(path, "aircraft file", "an aircraft file is a few kB of YAML");
+LoadedAircraft LoadAircraft(const std::string& path, const JsbsimOptions& jsbsim) {
+  const std::string text = detail::ReadBoundedFile(
+      path, "aircraft file", "an aircraft file is a few kB of YAML or a JSBSim model's XML");
+  if (detail::LooksLikeXml(text)) return detail::ReadJsbsimAircraft(text, path, jsbsim);
   return ParseAircraft(text, path);
 }
 

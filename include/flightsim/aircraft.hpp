@@ -15,6 +15,7 @@ namespace flightsim {
 struct DavemlAerodynamics;  // daveml_aircraft.hpp
 struct DavemlPropulsion;
 struct TablesAerodynamics;  // tables_aerodynamics.hpp
+struct JsbsimAerodynamics;  // jsbsim_aircraft.hpp
 
 // Inertia tensor in body axes, notes eq. (2.6): I_B = [[Ixx, 0, -Ixz], [0, Iyy, 0], [-Ixz, 0,
 // Izz]].
@@ -73,6 +74,9 @@ struct Aerodynamics {
   std::shared_ptr<const DavemlAerodynamics> daveml;
   // `aerodynamics.tables`: every coefficient is these tables' (then the terms above are 0).
   std::shared_ptr<const TablesAerodynamics> tables;
+  // A JSBSim aircraft file's aerodynamics: every coefficient is its axes' (then the terms above
+  // are 0).
+  std::shared_ptr<const JsbsimAerodynamics> jsbsim;
 };
 
 struct ControlLimit {
@@ -196,6 +200,9 @@ struct Aircraft {
   // The DAVE-ML files the aircraft uses (aerodynamics, propulsion, mass properties), as paths
   // from the working directory: `flightsim check` runs their check-cases.
   std::vector<std::string> daveml_files;
+  // The JSBSim files the aircraft was read from (the aircraft's XML, its engines' and
+  // thrusters'), as paths from the working directory.
+  std::vector<std::string> jsbsim_files;
 };
 
 }  // namespace flightsim

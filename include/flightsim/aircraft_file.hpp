@@ -4,6 +4,7 @@
 // cross-field rules.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,9 +20,22 @@ struct LoadedAircraft {
   std::vector<std::string> warnings;
 };
 
-// Reads and validates the file at `path`. Throws InputError with a one-line message naming the
+// The configuration a JSBSim aircraft file (<fdm_config>, docs/jsbsim.md) is flown in: the
+// fixed settings of what flightsim does not fly as a control.
+struct JsbsimOptions {
+  std::optional<double> fuel;  // every tank's contents as a fraction of its capacity, 0-1;
+                               // none: the contents the file gives
+  double flaps_deg = 0;        // fcs/flap-pos-deg
+  bool gear_down = false;      // gear/gear-pos-norm 1 (else 0: up)
+  double speedbrake = 0;       // fcs/speedbrake-pos-norm, 0-1
+  double spoilers = 0;         // fcs/spoiler-pos-norm, 0-1
+};
+
+// Reads and validates the file at `path`: a YAML aircraft file, or a JSBSim aircraft file
+// (XML, root element <fdm_config>; flown with `jsbsim`, which a YAML file's `jsbsim` block
+// overrides). Throws InputError with a one-line message naming the
 // file, the key path, the line and the legal range (`b747.yaml:4: mass: must be > 0 kg, got -3`).
-LoadedAircraft LoadAircraft(const std::string& path);
+LoadedAircraft LoadAircraft(const std::string& path, const JsbsimOptions& jsbsim = {});
 
 // Same, from text already in memory; `file_name` is used in messages.
 LoadedAircraft ParseAircraft(const std::string& text, const std::string& file_name);

@@ -9,6 +9,7 @@
 #include "flightsim/aircraft.hpp"
 #include "flightsim/daveml_aircraft.hpp"
 #include "flightsim/environment.hpp"
+#include "flightsim/jsbsim_aircraft.hpp"
 #include "flightsim/propulsion.hpp"
 #include "flightsim/rotations.hpp"
 #include "flightsim/tables_aerodynamics.hpp"
@@ -71,19 +72,26 @@ AeroLoads<T> AeroLoadsInBodyAxes(const Geometry& geo, const T& qS, const T& alph
 }
 
 // The aerodynamic coefficients from whichever model the aircraft's `aerodynamics` holds: the one
-// place the dynamics choose between the linear build-up, the file's tables and a DAVE-ML model
-// (the facade's variant, src/analysis_model.hpp, treats all as one nonlinear, trimmable kind).
-// `*alphadot_matters` says whether the coefficients depend on alphadot_hat (the build-up's
-// CLadot, Cmadot; tables with alphadot terms; a DAVE-ML model has no alphadot input), so the
-// dynamics evaluate once where they do not.
+// place the dynamics choose between the linear build-up, the file's tables, a DAVE-ML model and
+// a JSBSim model (the facade's variant, src/analysis_model.hpp, treats all as one nonlinear,
+// trimmable kind). `*alphadot_matters` says whether the coefficients depend on alphadot_hat
+// (the build-up's CLadot, Cmadot; tables with alphadot terms; a JSBSim model that reads
+// aero/alphadot; a DAVE-ML model has no alphadot input), so the dynamics evaluate once where
+// they do not; a caller that asks for it gets CL_alphadot_hat (a JSBSim model evaluates twice
+// for it).
 template <typename T>
 AeroCoefficients<T> AeroCoefficientsAt(const Aircraft& ac, const AirData<T>& air, const T& altitude,
                                        const Vector3<T>& w_B, const AeroInputs<T>& in,
                                        bool* alphadot_matters = nullptr) {
   const Aerodynamics& a = *ac.aerodynamics;
   if (alphadot_matters != nullptr)
-    *alphadot_matters = a.tables ? a.tables->has_alphadot : !a.daveml;
+    *alphadot_matters = a.tables   ? a.tables->has_alphadot
+                        : a.jsbsim ? a.jsbsim->has_alphadot
+                                   : !a.daveml;
   if (a.tables) return TablesAeroCoefficients(*a.tables, ac.geometry, air, w_B, in);
+  if (a.jsbsim)
+    return JsbsimAeroCoefficients(*a.jsbsim, ac.geometry, air, altitude, w_B, in,
+                                  alphadot_matters != nullptr);
   if (a.daveml)
     return DavemlAeroCoefficients(*a.daveml, ac.geometry,
                                   FlightQuantitiesAt(air, altitude, w_B, in.controls));

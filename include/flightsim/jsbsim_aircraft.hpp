@@ -1,0 +1,353 @@
+// A JSBSim aircraft's aerodynamics flying in flightsim: the file's axes (LIFT/DRAG/SIDE or X/Y/Z,
+// ROLL/PITCH/YAW), each a sum of JSBSim functions compiled at load into one flat program
+// (daveml_program.hpp; the compiler is src/jsbsim_program.hpp, the reader
+// src/jsbsim_aircraft_read.cpp). The program runs in JSBSim's units on the properties JSBSim
+// derives from the state (JsbsimQuantity, with FGAuxiliary's and FGAerodynamics' definitions),
+// and its sums become body-axis forces and moments about the CG as FGAerodynamics::Run makes
+// them. Evaluation is templated on the scalar and allocates nothing: the slots live in a
+// fixed-capacity JsbsimWorkspace on the caller's stack, whose capacity the reader checks once.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "flightsim/aero_axes.hpp"
+#include "flightsim/aerodynamics.hpp"
+#include "flightsim/air_data.hpp"
+#include "flightsim/aircraft.hpp"
+#include "flightsim/atmosphere.hpp"
+#include "flightsim/daveml_program.hpp"
+#include "flightsim/types.hpp"
+
+namespace flightsim {
+
+// Exact SI values of JSBSim's English units.
+inline constexpr double kJsbsimFoot = 0.3048;                // m
+inline constexpr double kJsbsimPoundForce = 4.4482216152605;  // N
+inline constexpr double kJsbsimSlugPerCubicFoot = 14.593902937206364 / (0.3048 * 0.3048 * 0.3048);
+inline constexpr double kJsbsimPsf = kJsbsimPoundForce / (kJsbsimFoot * kJsbsimFoot);  // Pa
+inline constexpr double kJsbsimRadToDeg = 57.295779513082320876;
+
+// The JSBSim properties flightsim supplies from its state, in JSBSim's units (the property
+// name's suffix). JSBSim's definitions (src/models/FGAuxiliary.cpp, FGAuxiliary::Run;
+// FGAerodynamics.cpp, FGAerodynamics::Run; FGFCS.cpp, FGFCS::SetDePos ...):
+//   aero/qbar-psf = rho Vt^2 / 2; aero/qbarUW-psf = rho (u^2 + w^2) / 2; qbarUV with u, v;
+//   aero/qbar-area = qbar Sw; aero/alpha-rad = atan2(w, u); aero/beta-rad = atan2(v,
+//   sqrt(u^2 + w^2)); aero/mag-beta = |beta|; aero/bi2vel = b / (2 Vt), aero/ci2vel = cbar /
+//   (2 Vt); velocities/p|q|r-aero-rad_sec the body rates relative to the air (flightsim's
+//   air is not rotating: the body rates); velocities/u|v|w-aero-fps the air-relative body
+//   velocity; velocities/mach = Vt / a; aero/h_b-cg-ft = h_agl / b and aero/h_b-mac-ft the
+//   same at the aerodynamic reference point (flightsim's ground is at sea level; the reference
+//   point's height above the CG, under a foot, is left out: the fleet's ground-effect tables
+//   are flat above h/b of about 1.1); aero/cl-squared = (lift / (qbar Sw))^2 with the lift of
+//   the same evaluation (JSBSim takes the previous frame's: the same at a steady state);
+//   aero/betadot is 0 (flightsim solves alphadot only); the surfaces in JSBSim's signs
+//   (each surface positive trailing edge down: left aileron = -aileron, right aileron =
+//   +aileron, elevator and rudder as flightsim's), -deg = -rad in degrees, mag- = |rad|,
+//   -norm = rad over the travel limit on its side; velocities/ve-kts = Vt sqrt(rho / rho0);
+//   atmosphere/T-R, P-psf the ISA's at the altitude.
+enum class JsbsimQuantity : int {
+  kQbarPsf,
+  kQbarUWPsf,
+  kQbarUVPsf,
+  kQbarArea,  // lbf
+  kAlphaRad,
+  kAlphaDeg,
+  kBetaRad,
+  kBetaDeg,
+  kMagBetaRad,
+  kMagBetaDeg,
+  kAlphadotRadSec,
+  kAlphadotDegSec,
+  kBetadotRadSec,
+  kBetadotDegSec,
+  kBi2vel,  // s
+  kCi2vel,
+  kHOverBCg,
+  kHOverBMac,
+  kPAeroRadSec,
+  kQAeroRadSec,
+  kRAeroRadSec,
+  kUAeroFps,
+  kVAeroFps,
+  kWAeroFps,
+  kVtFps,
+  kVtKts,
+  kMach,
+  kVeKts,
+  kRhoSlugsFt3,
+  kTemperatureR,
+  kPressurePsf,
+  kAltitudeFt,  // position/h-sl-ft, and h-agl-ft (the ground at sea level)
+  kElevatorRad,
+  kElevatorDeg,
+  kElevatorNorm,
+  kMagElevatorRad,
+  kLeftAileronRad,
+  kLeftAileronDeg,
+  kLeftAileronNorm,
+  kMagLeftAileronRad,
+  kRightAileronRad,
+  kRightAileronDeg,
+  kRightAileronNorm,
+  kMagRightAileronRad,
+  kRudderRad,
+  kRudderDeg,
+  kRudderNorm,
+  kMagRudderRad,
+  kThrottleNorm,  // fcs/throttle-pos-norm (every engine)
+  kClSquared,
+  kCount
+};
+inline constexpr int kNumJsbsimQuantities = static_cast<int>(JsbsimQuantity::kCount);
+
+// The largest program a JSBSim aircraft evaluates in place (JsbsimWorkspace). The fleet's
+// biggest aerodynamics (the f16's, with its FCS schedules) needs under 600 slots; a slot of
+// ceres::Jet<double, 12> is 104 bytes, so the workspace stays under 120 kB of stack.
+inline constexpr int kMaxJsbsimSlots = 1024;
+inline constexpr int kMaxJsbsimStack = 64;
+inline constexpr int kMaxJsbsimLookups = 256;
+
+template <typename T>
+struct JsbsimWorkspace {
+  std::array<T, kMaxJsbsimSlots> slots;
+  std::array<T, kMaxJsbsimStack> stack;
+  std::array<T, kMaxJsbsimLookups> fracs;
+  std::array<int, kMaxJsbsimLookups> cells;
+};
+
+struct JsbsimInputBinding {
+  int slot = 0;
+  JsbsimQuantity quantity = JsbsimQuantity::kAlphaRad;
+};
+
+// FGAerodynamics' axis systems: forces in wind axes (LIFT, DRAG, SIDE; JSBSim's wind axes with
+// beta, lift and drag positive up and aft), body axes (X, Y, Z), body axial/normal (AXIAL,
+// SIDE, NORMAL: X and Z negated), stability axes; moments in body, stability or wind axes.
+enum class JsbsimAxes { kWind, kBody, kBodyAxialNormal, kStability };
+
+struct JsbsimAerodynamics {
+  std::shared_ptr<const daveml::Model> model;
+  std::vector<double> initial;  // every slot's value before a run (constants; NaN otherwise)
+  std::vector<JsbsimInputBinding> inputs;
+  // Per axis (force axes 0-2 in FGAerodynamics' order DRAG|X, SIDE|Y, LIFT|Z; moments 3-5 ROLL,
+  // PITCH, YAW) the slots of its functions; the `apply_at_cg` force terms apart.
+  std::array<std::vector<int>, 6> terms;
+  std::array<std::vector<int>, 3> terms_at_cg;
+  JsbsimAxes force_axes = JsbsimAxes::kWind;
+  JsbsimAxes moment_axes = JsbsimAxes::kBody;
+  // The aerodynamic reference point from the CG in body axes, ft (FGMassBalance::
+  // StructuralToBody of AERORP: vDXYZcg of FGAerodynamics::Run).
+  Eigen::Vector3d rp_from_cg_ft = Eigen::Vector3d::Zero();
+  double Sw_sqft = 0, bw_ft = 0, cbarw_ft = 0;
+  // Travel limits of the surfaces in JSBSim's signs (rad), for the -norm properties.
+  ControlLimit elevator, left_aileron, right_aileron, rudder;
+  bool has_alphadot = false;    // the program reads aero/alphadot-*
+  bool has_cl_squared = false;  // the program reads aero/cl-squared: evaluated twice
+  std::string file;
+};
+
+template <typename T>
+using JsbsimQuantities = std::array<T, kNumJsbsimQuantities>;
+
+namespace detail {
+// rad / its travel limit on its side (FGFCS' -norm: 1 at the maximum, -1 at the minimum).
+template <typename T>
+T NormalizedDeflection(const T& rad, const ControlLimit& l) {
+  if (rad >= T(0.0)) return l.max > 0 ? rad / l.max : T(0.0);
+  return l.min < 0 ? rad / -l.min : T(0.0);
+}
+}  // namespace detail
+
+// The properties at air data `air`, altitude (m), body rates w_B, controls u and alphadot
+// (rad/s); cl-squared 0 (JsbsimLoads sets it).
+template <typename T>
+JsbsimQuantities<T> JsbsimQuantitiesAt(const JsbsimAerodynamics& a, const AirData<T>& air,
+                                       const T& altitude, const Vector3<T>& w_B,
+                                       const ControlVector<T>& u, const T& alphadot) {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  using Q = JsbsimQuantity;
+  JsbsimQuantities<T> q;
+  auto set = [&q](Q k, const T& v) { q[static_cast<int>(k)] = v; };
+  const T Vt = air.V / kJsbsimFoot;
+  const T rho = air.rho / kJsbsimSlugPerCubicFoot;
+  const T ca = cos(air.alpha), sa = sin(air.alpha), cb = cos(air.beta), sb = sin(air.beta);
+  const T uf = Vt * ca * cb, vf = Vt * sb, wf = Vt * sa * cb;
+  const T qbar = T(0.5) * rho * Vt * Vt;
+  set(Q::kQbarPsf, qbar);
+  set(Q::kQbarUWPsf, T(0.5) * rho * (uf * uf + wf * wf));
+  set(Q::kQbarUVPsf, T(0.5) * rho * (uf * uf + vf * vf));
+  set(Q::kQbarArea, qbar * a.Sw_sqft);
+  set(Q::kAlphaRad, air.alpha);
+  set(Q::kAlphaDeg, air.alpha * kJsbsimRadToDeg);
+  set(Q::kBetaRad, air.beta);
+  set(Q::kBetaDeg, air.beta * kJsbsimRadToDeg);
+  set(Q::kMagBetaRad, abs(air.beta));
+  set(Q::kMagBetaDeg, abs(air.beta) * kJsbsimRadToDeg);
+  set(Q::kAlphadotRadSec, alphadot);
+  set(Q::kAlphadotDegSec, alphadot * kJsbsimRadToDeg);
+  set(Q::kBetadotRadSec, T(0.0));
+  set(Q::kBetadotDegSec, T(0.0));
+  set(Q::kBi2vel, a.bw_ft / (T(2) * Vt));
+  set(Q::kCi2vel, a.cbarw_ft / (T(2) * Vt));
+  const T h_ft = altitude / kJsbsimFoot;
+  set(Q::kHOverBCg, h_ft / a.bw_ft);
+  set(Q::kHOverBMac, h_ft / a.bw_ft);
+  set(Q::kPAeroRadSec, w_B.x());
+  set(Q::kQAeroRadSec, w_B.y());
+  set(Q::kRAeroRadSec, w_B.z());
+  set(Q::kUAeroFps, uf);
+  set(Q::kVAeroFps, vf);
+  set(Q::kWAeroFps, wf);
+  set(Q::kVtFps, Vt);
+  set(Q::kVtKts, air.V / (1852.0 / 3600.0));
+  set(Q::kMach, air.mach);
+  set(Q::kVeKts, air.V * sqrt(air.rho / kIsaRho0) / (1852.0 / 3600.0));
+  set(Q::kRhoSlugsFt3, rho);
+  const AtmosphereState<T> atm = Isa(altitude);
+  set(Q::kTemperatureR, atm.temperature * 1.8);
+  set(Q::kPressurePsf, atm.pressure / kJsbsimPsf);
+  set(Q::kAltitudeFt, h_ft);
+  const T de = u[kElevator], dal = -u[kAileron], dar = u[kAileron], dr = u[kRudder];
+  set(Q::kElevatorRad, de);
+  set(Q::kElevatorDeg, de * kJsbsimRadToDeg);
+  set(Q::kElevatorNorm, detail::NormalizedDeflection(de, a.elevator));
+  set(Q::kMagElevatorRad, abs(de));
+  set(Q::kLeftAileronRad, dal);
+  set(Q::kLeftAileronDeg, dal * kJsbsimRadToDeg);
+  set(Q::kLeftAileronNorm, detail::NormalizedDeflection(dal, a.left_aileron));
+  set(Q::kMagLeftAileronRad, abs(dal));
+  set(Q::kRightAileronRad, dar);
+  set(Q::kRightAileronDeg, dar * kJsbsimRadToDeg);
+  set(Q::kRightAileronNorm, detail::NormalizedDeflection(dar, a.right_aileron));
+  set(Q::kMagRightAileronRad, abs(dar));
+  set(Q::kRudderRad, dr);
+  set(Q::kRudderDeg, dr * kJsbsimRadToDeg);
+  set(Q::kRudderNorm, detail::NormalizedDeflection(dr, a.rudder));
+  set(Q::kMagRudderRad, abs(dr));
+  set(Q::kThrottleNorm, u[kThrottle]);
+  set(Q::kClSquared, T(0.0));
+  return q;
+}
+
+// Body-axis aerodynamic force (lbf) and moment about the CG (lbf ft).
+template <typename T>
+struct JsbsimLoads {
+  Vector3<T> force, moment;
+};
+
+namespace detail {
+template <typename T>
+T SumOfSlots(const std::vector<int>& slots, const T* s) {
+  T sum(0.0);
+  for (int i : slots) sum += s[i];
+  return sum;
+}
+
+// One run of the program at the quantities q; FGAerodynamics::Run from the sums on.
+template <typename T>
+JsbsimLoads<T> RunJsbsimProgram(const JsbsimAerodynamics& a, const JsbsimQuantities<T>& q,
+                                const T& alpha, const T& beta, JsbsimWorkspace<T>& w) {
+  using std::cos;
+  using std::sin;
+  T* s = w.slots.data();
+  const std::size_t n = a.initial.size();
+  for (std::size_t i = 0; i < n; ++i) s[i] = T(a.initial[i]);
+  for (const JsbsimInputBinding& b : a.inputs) s[b.slot] = q[static_cast<int>(b.quantity)];
+  daveml::EvaluateProgram(*a.model, s, w.stack.data(), w.fracs.data(), w.cells.data());
+  const T ca = cos(alpha), sa = sin(alpha), cb = cos(beta), sb = sin(beta);
+  // FGAuxiliary's mTw2b (wind to body, with beta) and FGAerodynamics' Ts2b (stability to body).
+  const auto wind_to_body = [&](const Vector3<T>& v) {
+    return Vector3<T>(ca * cb * v.x() - ca * sb * v.y() - sa * v.z(), sb * v.x() + cb * v.y(),
+                      sa * cb * v.x() - sa * sb * v.y() + ca * v.z());
+  };
+  const auto stability_to_body = [&](const Vector3<T>& v) {
+    return Vector3<T>(ca * v.x() - sa * v.z(), v.y(), sa * v.x() + ca * v.z());
+  };
+  const auto to_body = [&](JsbsimAxes axes, Vector3<T> v, bool force) {
+    switch (axes) {
+      case JsbsimAxes::kBody:
+        return v;
+      case JsbsimAxes::kBodyAxialNormal:
+        return Vector3<T>(-v.x(), v.y(), -v.z());
+      case JsbsimAxes::kWind:
+        if (force) v = Vector3<T>(-v.x(), v.y(), -v.z());  // drag and lift positive aft, up
+        return wind_to_body(v);
+      case JsbsimAxes::kStability:
+        if (force) v = Vector3<T>(-v.x(), v.y(), -v.z());
+        return stability_to_body(v);
+    }
+    return v;
+  };
+  Vector3<T> native, at_cg, moment_mrc;
+  for (int i = 0; i < 3; ++i) {
+    native[i] = SumOfSlots(a.terms[i], s);
+    at_cg[i] = SumOfSlots(a.terms_at_cg[i], s);
+    moment_mrc[i] = SumOfSlots(a.terms[3 + i], s);
+  }
+  const Vector3<T> force = to_body(a.force_axes, native, true);
+  JsbsimLoads<T> loads;
+  // vMoments = vMomentsMRCBodyXYZ + vDXYZcg x vForces; the at-CG forces are added after.
+  loads.moment = to_body(a.moment_axes, moment_mrc, false) +
+                 a.rp_from_cg_ft.template cast<T>().cross(force);
+  loads.force = force + to_body(a.force_axes, at_cg, true);
+  return loads;
+}
+}  // namespace detail
+
+// The aerodynamic loads at q (its cl-squared ignored): where the program reads aero/cl-squared,
+// a first run gives the lift it is computed from, with FGAerodynamics' qbar > 1 psf guard.
+template <typename T>
+JsbsimLoads<T> JsbsimLoadsAt(const JsbsimAerodynamics& a, JsbsimQuantities<T> q, const T& alpha,
+                             const T& beta, JsbsimWorkspace<T>& w) {
+  using std::cos;
+  using std::sin;
+  JsbsimLoads<T> loads = detail::RunJsbsimProgram(a, q, alpha, beta, w);
+  if (!a.has_cl_squared) return loads;
+  const T qbar_area = q[static_cast<int>(JsbsimQuantity::kQbarArea)];
+  if (q[static_cast<int>(JsbsimQuantity::kQbarPsf)] > T(1.0)) {
+    // The lift is -z of the body force in wind axes: sin(alpha) X - cos(alpha) Z.
+    const T cl = (sin(alpha) * loads.force.x() - cos(alpha) * loads.force.z()) / qbar_area;
+    q[static_cast<int>(JsbsimQuantity::kClSquared)] = cl * cl;
+  }
+  return detail::RunJsbsimProgram(a, q, alpha, beta, w);
+}
+
+// The coefficients as the dynamics take them (aerodynamics.hpp: stability axes of alpha, about
+// the CG, on flightsim's S, b, c). CL_alphadot_hat, when `with_alphadot_slope`, is the change
+// of CL over a second evaluation at alphadot_hat + 1 (exact: the fleet's alphadot terms are
+// linear in it, as the dynamics' alphadot solve requires).
+template <typename T>
+AeroCoefficients<T> JsbsimAeroCoefficients(const JsbsimAerodynamics& a, const Geometry& geo,
+                                           const AirData<T>& air, const T& altitude,
+                                           const Vector3<T>& w_B, const AeroInputs<T>& in,
+                                           bool with_alphadot_slope) {
+  JsbsimWorkspace<T> w;
+  const T adot_per_hat = T(2) * air.V / geo.c;
+  JsbsimQuantities<T> q =
+      JsbsimQuantitiesAt(a, air, altitude, w_B, in.controls, in.alphadot_hat * adot_per_hat);
+  const auto coefficients = [&](const JsbsimLoads<T>& loads) {
+    const T qS = air.qbar * geo.S;
+    const Vector3<T> F = loads.force * kJsbsimPoundForce / qS;
+    const Vector3<T> M = loads.moment * (kJsbsimPoundForce * kJsbsimFoot) / qS;
+    return StabilityFromBodyCoefficients(air.alpha, F.x(), F.y(), F.z(), M.x() / geo.b,
+                                         M.y() / geo.c, M.z() / geo.b);
+  };
+  AeroCoefficients<T> c = coefficients(JsbsimLoadsAt(a, q, air.alpha, air.beta, w));
+  if (with_alphadot_slope && a.has_alphadot) {
+    const T adot = (in.alphadot_hat + T(1.0)) * adot_per_hat;
+    q[static_cast<int>(JsbsimQuantity::kAlphadotRadSec)] = adot;
+    q[static_cast<int>(JsbsimQuantity::kAlphadotDegSec)] = adot * kJsbsimRadToDeg;
+    c.CL_alphadot_hat = coefficients(JsbsimLoadsAt(a, q, air.alpha, air.beta, w)).CL - c.CL;
+  }
+  return c;
+}
+
+}  // namespace flightsim
