@@ -31,7 +31,7 @@ CLI::Option* AddUnitsOption(CLI::App* cmd) {
 }
 
 void AddCommonOptions(CLI::App* cmd, CommonOptions& o) {
-  cmd->add_option("aircraft", o.aircraft_path, "Aircraft file (YAML)")->required();
+  cmd->add_option("aircraft", o.aircraft_path, "Aircraft file (YAML, or a JSBSim model's XML)")->required();
   cmd->add_option("--altitude", o.altitude, "ISA altitude, m (drops the file's density override)");
   auto* speed = cmd->add_option("--speed", o.speed, "True airspeed, m/s");
   auto* mach = cmd->add_option("--mach", o.mach, "Mach number (instead of --speed)");
@@ -50,6 +50,12 @@ Case LoadCase(const CommonOptions& o) {
   LoadedAircraft loaded = LoadAircraft(o.aircraft_path);
   for (const std::string& w : loaded.warnings) std::cerr << "warning: " << Printable(w) << "\n";
   Case c{std::move(loaded.aircraft), {}, {}};
+  // A JSBSim model holds no flight condition: the flags give it.
+  if (c.aircraft.aerodynamics && c.aircraft.aerodynamics->jsbsim &&
+      (!o.altitude || !(o.speed || o.mach || o.eas || o.cas)))
+    throw InputError(o.aircraft_path +
+                     ": a JSBSim aircraft file has no flight condition: give --altitude and a "
+                     "speed (--speed, --mach, --eas or --cas)");
   c.condition = StartCondition(c.aircraft);
   ApplyConditionFlags(o, c.condition);
   c.given = {o.altitude.has_value(), o.speed || o.eas || o.cas, o.mach.has_value(),
