@@ -20,6 +20,7 @@
 #include "flightsim/errors.hpp"
 #include "flightsim/jsbsim_aircraft.hpp"
 #include "jsbsim_program.hpp"
+#include "jsbsim_propulsion_read.hpp"
 #include "jsbsim_units.hpp"
 #include "xml_tree.hpp"
 
@@ -126,12 +127,31 @@ bool IsSurface(Q q) { return q >= Q::kElevatorRad && q <= Q::kMagRudderRad; }
 
 // The flight-control components JSBSim's FGFCS reads in a <channel> (FGFCS::Load).
 bool IsComponent(std::string_view name) {
-  static constexpr std::string_view kNames[] = {
-      "fcs_function", "summer",       "pure_gain",     "scheduled_gain", "aerosurface_scale",
-      "switch",       "kinematic",    "lag_filter",    "lead_lag_filter", "washout_filter",
-      "second_order_filter", "integrator", "deadband",  "gradient",       "actuator",
-      "pid",          "sensor",       "accelerometer", "magnetometer",    "gyro",
-      "distributor",  "linear_actuator", "waypoint_heading", "waypoint_distance", "angle"};
+  static constexpr std::string_view kNames[] = {"fcs_function",
+                                                "summer",
+                                                "pure_gain",
+                                                "scheduled_gain",
+                                                "aerosurface_scale",
+                                                "switch",
+                                                "kinematic",
+                                                "lag_filter",
+                                                "lead_lag_filter",
+                                                "washout_filter",
+                                                "second_order_filter",
+                                                "integrator",
+                                                "deadband",
+                                                "gradient",
+                                                "actuator",
+                                                "pid",
+                                                "sensor",
+                                                "accelerometer",
+                                                "magnetometer",
+                                                "gyro",
+                                                "distributor",
+                                                "linear_actuator",
+                                                "waypoint_heading",
+                                                "waypoint_distance",
+                                                "angle"};
   return std::find(std::begin(kNames), std::end(kNames), name) != std::end(kNames);
 }
 
@@ -140,8 +160,9 @@ bool IsComponent(std::string_view name) {
 std::vector<std::string> ComponentProperties(const Element& c) {
   std::vector<std::string> out;
   std::string name = AttributeOr(c, "name");
-  if (!name.empty()) out.push_back(jsbsim::CanonicalProperty(
-                         name.find('/') == std::string::npos ? "fcs/" + name : name));
+  if (!name.empty())
+    out.push_back(
+        jsbsim::CanonicalProperty(name.find('/') == std::string::npos ? "fcs/" + name : name));
   for (const Element* o : Children(c, "output"))
     out.push_back(jsbsim::CanonicalProperty(xml::Trim(o->text)));
   return out;
@@ -150,7 +171,7 @@ std::vector<std::string> ComponentProperties(const Element& c) {
 // The file's mass and balance in SI, the structural frame (x aft, y right, z up), as
 // FGMassBalance::Load and FGMassBalance::Run combine them.
 struct MassItem {
-  double mass = 0;                                    // kg
+  double mass = 0;                                     // kg
   Eigen::Vector3d location = Eigen::Vector3d::Zero();  // structural frame, m
   Eigen::Matrix3d own = Eigen::Matrix3d::Zero();       // its own inertia tensor, kg m^2
 };
@@ -159,7 +180,9 @@ struct MassItem {
 // tensor negated unless negated_crossproduct_inertia="false":
 // J = [ixx, -ixy, ixz; -ixy, iyy, -iyz; ixz, -iyz, izz] by default.
 Eigen::Matrix3d ReadInertiaMatrix(const Element& e, const std::string& file) {
-  const auto v = [&](const char* k) { return jsbsim::ChildValueInSi(e, k, Quantity::kInertia, 0, file); };
+  const auto v = [&](const char* k) {
+    return jsbsim::ChildValueInSi(e, k, Quantity::kInertia, 0, file);
+  };
   const double ixx = v("ixx"), iyy = v("iyy"), izz = v("izz"), ixy = v("ixy"), ixz = v("ixz"),
                iyz = v("iyz");
   const double s = AttributeOr(e, "negated_crossproduct_inertia") == "false" ? -1.0 : 1.0;
@@ -223,6 +246,7 @@ class Reader {
     ac.source = file_;
     ac.jsbsim_files.push_back(file_);
     ReadMetrics(ac);
+    ReadPropulsion(ac);
     ReadMassBalance(ac);
     ReadControlLimits(ac);
     ReadAerodynamics(ac);
@@ -294,6 +318,27 @@ class Reader {
     if (!aerorp_) Fail(file_, m, "has no <location name=\"AERORP\">, which flightsim needs");
   }
 
+  // The engines and tanks (src/jsbsim_propulsion_read.cpp). An engine kind that reader does not
+  // model yet leaves the aircraft without thrust and tanks, with a warning.
+  void ReadPropulsion(Aircraft& ac) {
+    const Element* p = root_->Child("propulsion");
+    if (p == nullptr) return;
+    try {
+      jsbsim::PropulsionRead read = jsbsim::ReadPropulsion(*p, file_, options_.fuel);
+      for (const jsbsim::EngineSource& s : read.sources)
+        for (const std::string* f : {&s.engine_file, &s.thruster_file})
+          if (!f->empty() && std::find(ac.jsbsim_files.begin(), ac.jsbsim_files.end(), *f) ==
+                                 ac.jsbsim_files.end())
+            ac.jsbsim_files.push_back(*f);
+      tanks_ = std::move(read.tanks);
+      if (!read.propulsion.engines.empty())
+        propulsion_ = std::make_shared<jsbsim::Propulsion>(std::move(read.propulsion));
+    } catch (const InputError& e) {
+      warnings_.push_back(std::string(e.what()) +
+                          "; the aircraft is flown without its propulsion and fuel");
+    }
+  }
+
   void ReadMassBalance(Aircraft& ac) {
     const Element& mb = RequiredChild(file_, *root_, "mass_balance");
     std::vector<MassItem> items;
@@ -315,6 +360,7 @@ class Reader {
       item.own = PointMassOwnInertia(*pm, item.mass, file_);
       items.push_back(item);
     }
+    for (const jsbsim::TankMass& t : tanks_) items.push_back({t.mass, t.location_S, {}});
     // FGMassBalance::Run: the CG is the weighted mean; the inertia the base's about the empty
     // CG plus every item's own and parallel-axis terms about the CG.
     double mass = 0;
@@ -333,6 +379,10 @@ class Reader {
                ", Iyy " + FormatNumber(J(1, 1)) + ", Izz " + FormatNumber(J(2, 2)) + " kg m^2");
     ac.mass = mass;
     ac.inertia = Inertia{J(0, 0), J(1, 1), J(2, 2), -J(0, 2)};
+    if (propulsion_) {
+      ac.propulsion.jsbsim = propulsion_;
+      ac.propulsion.jsbsim_cg = cg_;
+    }
     // flightsim's tensor has no Ixy, Iyz (a symmetric aircraft's): say what is left out.
     const double scale = std::max(J(0, 0), J(2, 2));
     if (std::abs(J(0, 1)) > 1e-3 * scale || std::abs(J(1, 2)) > 1e-3 * scale)
@@ -376,7 +426,8 @@ class Reader {
       const Element* range = c.Child("range");
       const std::optional<double> lo = range ? number(*range, "min", -1.0) : -1.0;
       const std::optional<double> hi = range ? number(*range, "max", 1.0) : 1.0;
-      if (gain && lo && hi) out = {std::min(*lo * *gain, *hi * *gain), std::max(*lo * *gain, *hi * *gain)};
+      if (gain && lo && hi)
+        out = {std::min(*lo * *gain, *hi * *gain), std::max(*lo * *gain, *hi * *gain)};
     } else if (c.name == "kinematic") {
       const Element* traverse = c.Child("traverse");
       double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -421,7 +472,8 @@ class Reader {
       if (!t || !(t->min < t->max)) {
         warnings_.push_back(file_ + ": the travel of fcs/" + std::string(surface) +
                             "-pos-rad is not found in the flight controls; flightsim's default "
-                            "limits [" + FormatNumber(out.min) + ", " + FormatNumber(out.max) +
+                            "limits [" +
+                            FormatNumber(out.min) + ", " + FormatNumber(out.max) +
                             "] rad are used");
         jsb = out;
         return;
@@ -484,7 +536,9 @@ class Reader {
       Fail(file_, aero, "an aerodynamics kept in another file is not supported");
     jsbsim::ProgramCompiler compiler(file_);
     std::vector<std::pair<int, Q>> inputs;
-    const auto input = [&](const std::string& p, Q q) { inputs.emplace_back(compiler.Input(p), q); };
+    const auto input = [&](const std::string& p, Q q) {
+      inputs.emplace_back(compiler.Input(p), q);
+    };
     for (const NamedQuantity& n : kQuantities)
       if (IsSurface(n.quantity)) input(n.property, n.quantity);
     // Definitions: the aerodynamics' own functions, the systems' functions and components.
@@ -513,9 +567,10 @@ class Reader {
       if (name == "PITCH") index = 4;
       if (name == "YAW") index = 5;
       if (index < 0)
-        Fail(file_, *axis, "axis name '" + name +
-                               "' is not one of LIFT, DRAG, SIDE, X, Y, Z, AXIAL, NORMAL, ROLL, "
-                               "PITCH, YAW");
+        Fail(file_, *axis,
+             "axis name '" + name +
+                 "' is not one of LIFT, DRAG, SIDE, X, Y, Z, AXIAL, NORMAL, ROLL, "
+                 "PITCH, YAW");
       lift_drag |= name == "DRAG" || name == "LIFT";
       body_xyz |= name == "X" || name == "Y" || name == "Z";
       axial_normal |= name == "AXIAL" || name == "NORMAL";
@@ -534,7 +589,8 @@ class Reader {
         (at_cg ? aero_->terms_at_cg[index] : aero_->terms[index]).push_back(slot);
       }
     }
-    if (static_cast<int>(lift_drag) + static_cast<int>(body_xyz) + static_cast<int>(axial_normal) > 1)
+    if (static_cast<int>(lift_drag) + static_cast<int>(body_xyz) + static_cast<int>(axial_normal) >
+        1)
       Fail(file_, aero, "mixes the force axes of LIFT/DRAG, X/Y/Z and AXIAL/NORMAL");
     if (aero_->force_axes != JsbsimAxes::kStability)
       aero_->force_axes = body_xyz       ? JsbsimAxes::kBody
@@ -581,8 +637,9 @@ class Reader {
       aero_->has_alphadot |= q == Q::kAlphadotRadSec || q == Q::kAlphadotDegSec;
       aero_->has_cl_squared |= q == Q::kClSquared;
       if (q == Q::kBetadotRadSec || q == Q::kBetadotDegSec)
-        warnings_.push_back(file_ + ": the aerodynamics reads aero/betadot, which flightsim "
-                                    "takes as 0 (it solves alphadot only)");
+        warnings_.push_back(file_ +
+                            ": the aerodynamics reads aero/betadot, which flightsim "
+                            "takes as 0 (it solves alphadot only)");
     }
     aero_->model = std::move(model);
     aero_->rp_from_cg_ft = jsbsim::BodyFromStructural(*aerorp_, cg_) / kJsbsimFoot;
@@ -609,6 +666,8 @@ class Reader {
   std::map<std::string, const Element*> producers_;
   std::shared_ptr<JsbsimAerodynamics> aero_ = std::make_shared<JsbsimAerodynamics>();
   std::optional<Eigen::Vector3d> aerorp_;
+  std::vector<jsbsim::TankMass> tanks_;
+  std::shared_ptr<const jsbsim::Propulsion> propulsion_;
   Eigen::Vector3d cg_ = Eigen::Vector3d::Zero();
   double incidence_ = 0, htail_area_ = 0, htail_arm_ = 0, vtail_area_ = 0, vtail_arm_ = 0;
 };

@@ -31,7 +31,8 @@ CLI::Option* AddUnitsOption(CLI::App* cmd) {
 }
 
 void AddCommonOptions(CLI::App* cmd, CommonOptions& o) {
-  cmd->add_option("aircraft", o.aircraft_path, "Aircraft file (YAML, or a JSBSim model's XML)")->required();
+  cmd->add_option("aircraft", o.aircraft_path, "Aircraft file (YAML, or a JSBSim model's XML)")
+      ->required();
   cmd->add_option("--altitude", o.altitude, "ISA altitude, m (drops the file's density override)");
   auto* speed = cmd->add_option("--speed", o.speed, "True airspeed, m/s");
   auto* mach = cmd->add_option("--mach", o.mach, "Mach number (instead of --speed)");

@@ -16,6 +16,9 @@ struct DavemlAerodynamics;  // daveml_aircraft.hpp
 struct DavemlPropulsion;
 struct TablesAerodynamics;  // tables_aerodynamics.hpp
 struct JsbsimAerodynamics;  // jsbsim_aircraft.hpp
+namespace jsbsim {
+struct Propulsion;  // jsbsim_propulsion.hpp
+}
 
 // Inertia tensor in body axes, notes eq. (2.6): I_B = [[Ixx, 0, -Ixz], [0, Iyy, 0], [-Ixz, 0,
 // Izz]].
@@ -49,6 +52,10 @@ struct Propulsion {
   Eigen::Vector3d angular_momentum = Eigen::Vector3d::Zero();  // h*, kg m^2/s (notes eq. 2.7)
   // `propulsion.daveml`: the thrust is this model's (then `engines` is empty).
   std::shared_ptr<const DavemlPropulsion> daveml;
+  // A JSBSim aircraft file's engines (then `engines` is empty), and the CG they act about, in
+  // the file's structural frame (x aft, y right, z up), m.
+  std::shared_ptr<const jsbsim::Propulsion> jsbsim;
+  Eigen::Vector3d jsbsim_cg = Eigen::Vector3d::Zero();
 };
 
 // Nondimensional build-up coefficients (interface "Aerodynamic axes and the precise model").

@@ -10,6 +10,7 @@
 #include "flightsim/daveml_aircraft.hpp"
 #include "flightsim/environment.hpp"
 #include "flightsim/jsbsim_aircraft.hpp"
+#include "flightsim/jsbsim_propulsion.hpp"
 #include "flightsim/propulsion.hpp"
 #include "flightsim/rotations.hpp"
 #include "flightsim/tables_aerodynamics.hpp"
@@ -98,10 +99,18 @@ AeroCoefficients<T> AeroCoefficientsAt(const Aircraft& ac, const AirData<T>& air
   return LinearAeroCoefficients(a, in);
 }
 
-// The thrust from the aircraft's propulsion model: its engines or a DAVE-ML model.
+// The thrust from the aircraft's propulsion model: its engines, a DAVE-ML model or a JSBSim
+// model's engines (every engine at flightsim's throttle; the density altitude is the altitude,
+// flightsim's atmosphere being the standard one); `thrust` is the force's x component.
 template <typename T>
 PropulsionLoads<T> PropulsionAt(const Aircraft& ac, const AirData<T>& air, const T& altitude,
                                 const Vector3<T>& w_B, const ControlVector<T>& u) {
+  if (ac.propulsion.jsbsim) {
+    const jsbsim::PropulsionLoads<T> p = jsbsim::ComputePropulsionLoads(
+        *ac.propulsion.jsbsim, jsbsim::EngineAirData<T>{air.mach, altitude}, u[kThrottle],
+        Vector3<T>(ac.propulsion.jsbsim_cg.template cast<T>()));
+    return PropulsionLoads<T>{p.force_B, p.moment_B, p.force_B.x()};
+  }
   if (ac.propulsion.daveml)
     return DavemlPropulsionLoads(*ac.propulsion.daveml, FlightQuantitiesAt(air, altitude, w_B, u));
   return ComputePropulsion(ac.propulsion, u[kThrottle], air.rho, air.V);

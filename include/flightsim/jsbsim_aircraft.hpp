@@ -26,7 +26,7 @@
 namespace flightsim {
 
 // Exact SI values of JSBSim's English units.
-inline constexpr double kJsbsimFoot = 0.3048;                // m
+inline constexpr double kJsbsimFoot = 0.3048;                 // m
 inline constexpr double kJsbsimPoundForce = 4.4482216152605;  // N
 inline constexpr double kJsbsimSlugPerCubicFoot = 14.593902937206364 / (0.3048 * 0.3048 * 0.3048);
 inline constexpr double kJsbsimPsf = kJsbsimPoundForce / (kJsbsimFoot * kJsbsimFoot);  // Pa
@@ -295,8 +295,8 @@ JsbsimLoads<T> RunJsbsimProgram(const JsbsimAerodynamics& a, const JsbsimQuantit
   const Vector3<T> force = to_body(a.force_axes, native, true);
   JsbsimLoads<T> loads;
   // vMoments = vMomentsMRCBodyXYZ + vDXYZcg x vForces; the at-CG forces are added after.
-  loads.moment = to_body(a.moment_axes, moment_mrc, false) +
-                 a.rp_from_cg_ft.template cast<T>().cross(force);
+  loads.moment =
+      to_body(a.moment_axes, moment_mrc, false) + a.rp_from_cg_ft.template cast<T>().cross(force);
   loads.force = force + to_body(a.force_axes, at_cg, true);
   return loads;
 }
