@@ -23,8 +23,9 @@ LoadedAircraft ParseAircraft(const std::string& text, const std::string& file_na
   }
   const MapReader root(reader, *doc.root, "", 0, SchemaBlock(""));
   LoadedAircraft loaded;
-  loaded.aircraft = ReadAircraftBlocks(reader, root);
-  loaded.warnings = ResolveAircraft(reader, root, loaded.aircraft);
+  loaded.aircraft = ReadAircraftBlocks(reader, root, loaded.warnings);
+  for (std::string& w : ResolveAircraft(reader, root, loaded.aircraft))
+    loaded.warnings.push_back(std::move(w));
   return loaded;
 }
 

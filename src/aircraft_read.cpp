@@ -7,6 +7,7 @@
 
 #include "aircraft_daveml.hpp"
 #include "aircraft_tables.hpp"
+#include "jsbsim_aircraft_read.hpp"
 
 namespace flightsim::detail {
 namespace {
@@ -187,11 +188,28 @@ void ReadAerodynamicTerms(const MapReader& aerodynamics, Aerodynamics& out) {
   }
 }
 
-Aircraft ReadAircraftBlocks(const FileReader& reader, const MapReader& root) {
+Aircraft ReadAircraftBlocks(const FileReader& reader, const MapReader& root,
+                            std::vector<std::string>& warnings) {
   Aircraft ac;
+  if (root.Has("jsbsim")) {
+    // The JSBSim file gives the airframe; the YAML file names it and adds the rest.
+    for (const char* key : {"mass", "inertia", "mass_properties", "geometry", "propulsion",
+                            "aerodynamics", "configuration", "stability_derivatives"})
+      if (root.Has(key))
+        reader.Fail(root.KeyLine(key), key, "not allowed with jsbsim (the JSBSim file gives it)");
+    LoadedAircraft loaded = ReadJsbsimReference(reader, root.SubMap("jsbsim"));
+    ac = std::move(loaded.aircraft);
+    warnings = std::move(loaded.warnings);
+  }
   ac.name = reader.ReadString(root.Required("name"), "name", root.KeyLine("name"));
   if (const YamlNode* source = root.Find("source")) {
     ac.source = reader.ReadString(*source, "source", root.KeyLine("source"));
+  }
+  if (root.Has("jsbsim")) {
+    if (root.Has("controls")) ac.controls = ReadControls(root);
+    if (root.Has("flying_qualities")) ac.flying_qualities = ReadFlyingQualities(reader, root);
+    if (root.Has("condition")) ac.condition = ReadCondition(root);
+    return ac;
   }
   root.ReadNumbers(ac);
   // mass and inertia, or mass_properties from a DAVE-ML model.

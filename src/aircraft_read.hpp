@@ -16,7 +16,9 @@
 namespace flightsim::detail {
 
 // Step 2. `root` is the top-level map. aerodynamics.from_configuration is read but not applied.
-Aircraft ReadAircraftBlocks(const FileReader& reader, const MapReader& root);
+// `warnings`: those of a `jsbsim` file's reader.
+Aircraft ReadAircraftBlocks(const FileReader& reader, const MapReader& root,
+                            std::vector<std::string>& warnings);
 
 // The derivative sub-blocks of `aerodynamics` (lift, drag, ...) over `out`: a term the file
 // does not give keeps its value in `out`.

@@ -141,7 +141,7 @@ std::vector<std::string> ResolveAircraft(const FileReader& reader, const MapRead
     root.SubMap("configuration")
         .FailMissing("drag", " (CD0, CDa, K: the file has no aerodynamics to take them from)");
   }
-  if (has_aero) ResolveAerodynamics(reader, root, ac);
+  if (has_aero && !root.Has("jsbsim")) ResolveAerodynamics(reader, root, ac);
   if (root.Has("controls")) ResolveControls(reader, root, ac.controls);
   if (ac.stability_derivatives) WarnOnWeightCoefficient(reader, root, ac, warnings);
   if (root.Has("condition")) {

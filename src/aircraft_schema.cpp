@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "flightsim/aircraft.hpp"
+#include "flightsim/aircraft_file.hpp"
 #include "flightsim/types.hpp"
 
 namespace flightsim {
@@ -141,7 +142,24 @@ std::vector<BlockSchema> BuildSchema() {
         Other("stability_derivatives", KeyKind::kMap, "none",
               "textbook derivatives at one reference condition (linear commands)"),
         Other("configuration", KeyKind::kMap, "none",
-              "geometry for the derivative estimates of the notes' ch. 4")}});
+              "geometry for the derivative estimates of the notes' ch. 4"),
+        Other("jsbsim", KeyKind::kMap, "none",
+              "a JSBSim aircraft file instead of `mass` ... `stability_derivatives` "
+              "(docs/jsbsim.md)")}});
+  const NumberCheck fraction{{0.0, 1.0, false, false}, "must be in [0, 1]", ""};
+  s.push_back({"jsbsim",
+               {Other("file", KeyKind::kString, "required",
+                      "the JSBSim aircraft file (<fdm_config>; path from the aircraft file)"),
+                Number("fuel", &JsbsimOptions::fuel, "the file's contents", {fraction}, "",
+                       "every tank's contents, a fraction of its capacity"),
+                Number("flaps", &JsbsimOptions::flaps_deg, "0",
+                       {{{0.0, 90.0, false, false}, "must be in [0, 90] deg", ""}}, "deg",
+                       "fcs/flap-pos-deg"),
+                Other("gear_down", KeyKind::kBool, "false", "gear/gear-pos-norm 1 (else 0)"),
+                Number("speedbrake", &JsbsimOptions::speedbrake, "0", {fraction}, "",
+                       "fcs/speedbrake-pos-norm"),
+                Number("spoilers", &JsbsimOptions::spoilers, "0", {fraction}, "",
+                       "fcs/spoiler-pos-norm")}});
   s.push_back(
       {"mass_properties",
        {Other("daveml", KeyKind::kString, "required",

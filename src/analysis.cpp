@@ -6,6 +6,7 @@
 
 #include "analysis_finite.hpp"
 #include "analysis_model.hpp"
+#include "flightsim/dynamics.hpp"
 #include "flightsim/linearize.hpp"
 #include "flightsim/types.hpp"
 
@@ -29,6 +30,20 @@ double LoadFactorPerAlpha(const StabilityDerivatives& d, const ReferenceFlight& 
 
 Condition StartCondition(const Aircraft& aircraft) {
   return VisitModel(aircraft, [](const auto& model) { return model.Start(); });
+}
+
+BodyLoads LoadsAt(const Aircraft& aircraft, double altitude, const Eigen::Vector3d& v_B,
+                  const Eigen::Vector3d& w_B, const ControlVector<double>& u, double alphadot) {
+  if (!aircraft.aerodynamics)
+    throw InputError("LoadsAt: the aircraft has no `aerodynamics` (a stability-derivative set)");
+  const AirData<double> air = ComputeAirData<double>(v_B, altitude, Environment{});
+  AeroInputs<double> in = ComputeAeroInputs(aircraft.geometry, air, w_B, u);
+  in.alphadot_hat = alphadot * aircraft.geometry.c / (2 * air.V);
+  const AeroCoefficients<double> c = AeroCoefficientsAt(aircraft, air, altitude, w_B, in);
+  const AeroLoads<double> aero =
+      AeroLoadsInBodyAxes(aircraft.geometry, air.qbar * aircraft.geometry.S, air.alpha, c);
+  const PropulsionLoads<double> thrust = PropulsionAt(aircraft, air, altitude, w_B, u);
+  return {aero.force_B, aero.moment_B, thrust.force_B, thrust.moment_B};
 }
 
 OperatingPoint TrimAt(const Aircraft& aircraft, const TrimRequest& request) {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <map>
@@ -23,6 +24,7 @@
 #include "jsbsim_propulsion_read.hpp"
 #include "jsbsim_units.hpp"
 #include "xml_tree.hpp"
+#include "yaml_reader.hpp"
 
 namespace flightsim::detail {
 namespace {
@@ -685,6 +687,25 @@ bool LooksLikeXml(std::string_view text) {
 LoadedAircraft ReadJsbsimAircraft(std::string_view text, const std::string& file,
                                   const JsbsimOptions& options) {
   return Reader(text, file, options).Run();
+}
+
+LoadedAircraft ReadJsbsimReference(const FileReader& reader, const MapReader& map) {
+  const std::string named =
+      reader.ReadString(map.Required("file"), map.Child("file"), map.KeyLine("file"));
+  const std::filesystem::path path =
+      std::filesystem::path(reader.file()).parent_path() / std::filesystem::path(named);
+  JsbsimOptions options;
+  map.ReadNumbers(options);
+  if (const YamlNode* gear = map.Find("gear_down"))
+    options.gear_down = reader.ReadBool(*gear, map.Child("gear_down"), map.KeyLine("gear_down"));
+  try {
+    const std::string text = ReadBoundedFile(path.string(), "JSBSim aircraft file",
+                                             "a JSBSim aircraft file is a few hundred kB of XML");
+    return ReadJsbsimAircraft(text, path.string(), options);
+  } catch (const InputError& e) {
+    if (std::string_view(e.what()).rfind(reader.file(), 0) == 0) throw;
+    reader.Fail(map.KeyLine("file"), map.Child("file"), e.what());
+  }
 }
 
 }  // namespace flightsim::detail

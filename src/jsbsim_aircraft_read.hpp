@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "aircraft_tree.hpp"
 #include "flightsim/aircraft_file.hpp"
 
 namespace flightsim::detail {
@@ -18,5 +19,9 @@ bool LooksLikeXml(std::string_view text);
 // anything it cannot fly.
 LoadedAircraft ReadJsbsimAircraft(std::string_view text, const std::string& file,
                                   const JsbsimOptions& options);
+
+// A YAML aircraft file's `jsbsim` block (`map`): the file it names (relative to the YAML
+// file), read with the block's settings.
+LoadedAircraft ReadJsbsimReference(const FileReader& reader, const MapReader& map);
 
 }  // namespace flightsim::detail

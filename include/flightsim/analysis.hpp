@@ -56,6 +56,18 @@ class ReferenceConditionError : public InputError {
   std::string field_;
 };
 
+// The aerodynamic and propulsive loads at one state, apart: body axes, about the CG, N and N m.
+struct BodyLoads {
+  Eigen::Vector3d aero_force = Eigen::Vector3d::Zero(), aero_moment = Eigen::Vector3d::Zero();
+  Eigen::Vector3d thrust_force = Eigen::Vector3d::Zero(), thrust_moment = Eigen::Vector3d::Zero();
+};
+
+// The loads of an aircraft with `aerodynamics` at ISA `altitude` (m), air-relative body velocity
+// v_B (m/s), body rates w_B (rad/s), controls u and alphadot (rad/s, given, not solved): for
+// comparing a model with another implementation of it (a JSBSim model with JSBSim).
+BodyLoads LoadsAt(const Aircraft& aircraft, double altitude, const Eigen::Vector3d& v_B,
+                  const Eigen::Vector3d& w_B, const ControlVector<double>& u, double alphadot);
+
 // The condition analyses start from: the file's `condition`, or, for a stability-derivative
 // set without `aerodynamics`, its reference condition (altitude, speed, density).
 Condition StartCondition(const Aircraft& aircraft);

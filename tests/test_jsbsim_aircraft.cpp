@@ -1,0 +1,201 @@
+// JSBSim aircraft files (<fdm_config>) read into an Aircraft and flown: the fleet of the pinned
+// jsbsim package (FLIGHTSIM_JSBSIM_ROOT, else the source tree's .venv), mass, CG and inertia
+// against hand sums of the files' numbers, loads against hand values of the files' terms, a
+// trim, and the bad-input classes as one-line errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "flightsim/aircraft_file.hpp"
+#include "flightsim/analysis.hpp"
+#include "flightsim/atmosphere.hpp"
+#include "flightsim/errors.hpp"
+#include "flightsim/jsbsim_aircraft.hpp"
+#include "flightsim/types.hpp"
+
+namespace flightsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// JSBSim's root (aircraft/, engine/): FLIGHTSIM_JSBSIM_ROOT, else the pinned package in the
+// source tree's .venv; empty when neither exists.
+std::string JsbsimRoot() {
+  if (const char* env = std::getenv("FLIGHTSIM_JSBSIM_ROOT"); env != nullptr && *env != '\0')
+    return fs::is_directory(fs::path(env) / "aircraft") ? env : "";
+  const fs::path lib = fs::path(FLIGHTSIM_DATA_DIR).parent_path() / ".venv" / "lib";
+  std::error_code ec;
+  if (!fs::is_directory(lib, ec)) return "";
+  for (const auto& d : fs::directory_iterator(lib, ec)) {
+    const fs::path root = d.path() / "site-packages" / "jsbsim";
+    if (d.path().filename().string().rfind("python3", 0) == 0 &&
+        fs::is_directory(root / "aircraft"))
+      return root.string();
+  }
+  return "";
+}
+
+#define REQUIRE_JSBSIM(root)                                                                    \
+  const std::string root = JsbsimRoot();                                                        \
+  if (root.empty())                                                                             \
+  GTEST_SKIP() << "no JSBSim aircraft: set FLIGHTSIM_JSBSIM_ROOT or install the pinned jsbsim " \
+                  "package in .venv (python/requirements.txt)"
+
+std::string AircraftFile(const std::string& root, const std::string& name) {
+  return root + "/aircraft/" + name + "/" + name + ".xml";
+}
+
+constexpr double kLb = 0.45359237;                                 // kg per pound (mass)
+constexpr double kIn = 0.0254;                                     // m per inch
+constexpr double kSlugFt2 = 14.593902937206364 * 0.3048 * 0.3048;  // kg m^2 per slug ft^2
+constexpr double kSlug = 14.593902937206364;                       // kg
+
+// The 737's mass balance by hand from 737.xml: emptywt 83000 lb at CG (639, 0, -40) in, ixx
+// 562000, iyy 1.473e6, izz 1.894e6, ixz 8000 slug ft^2 (negated_crossproduct_inertia), and its
+// three tanks' contents 10000, 10000, 4000 lb at (520, -80, -18), (520, 80, -18), (480, 0, -18)
+// in as point masses (FGPropulsion::CalculateTankInertias).
+TEST(JsbsimAircraft, Boeing737MassBalanceIsTheFilesSum) {
+  REQUIRE_JSBSIM(root);
+  const LoadedAircraft loaded = LoadAircraft(AircraftFile(root, "737"));
+  const Aircraft& ac = loaded.aircraft;
+  struct Item {
+    double w, x, y, z;  // lb, in (structural frame)
+  };
+  const Item items[] = {
+      {83000, 639, 0, -40}, {10000, 520, -80, -18}, {10000, 520, 80, -18}, {4000, 480, 0, -18}};
+  double w = 0, mx = 0, mz = 0;
+  for (const Item& i : items) {
+    w += i.w;
+    mx += i.w * i.x;
+    mz += i.w * i.z;
+  }
+  const double cgx = mx / w, cgz = mz / w;  // in
+  // Parallel-axis terms in slug ft^2 about the total CG, body axes (x forward, z down):
+  // FGMassBalance::GetPointmassInertia.
+  double Ixx = 562000, Iyy = 1.473e6, Izz = 1.894e6, Ixz = -8000;  // JSBSim's J(1,3) = +ixz
+  for (const Item& i : items) {
+    const double m = i.w / 32.17404855643044;  // slug (lb over g in ft/s^2)
+    const double x = (cgx - i.x) / 12, y = i.y / 12, z = (cgz - i.z) / 12;
+    Ixx += m * (y * y + z * z);
+    Iyy += m * (x * x + z * z);
+    Izz += m * (x * x + y * y);
+    Ixz += m * x * z;
+  }
+  // Unit conversions are exact; 1e-12 relative covers the sums' rounding.
+  EXPECT_NEAR(ac.mass, w * kLb, 1e-12 * w * kLb);
+  EXPECT_NEAR(ac.inertia.Ixx, Ixx * kSlugFt2, 1e-9 * Ixx * kSlugFt2);
+  EXPECT_NEAR(ac.inertia.Iyy, Iyy * kSlugFt2, 1e-9 * Iyy * kSlugFt2);
+  EXPECT_NEAR(ac.inertia.Izz, Izz * kSlugFt2, 1e-9 * Izz * kSlugFt2);
+  EXPECT_NEAR(ac.inertia.Ixz, Ixz * kSlugFt2, 1e-9 * Izz * kSlugFt2);
+  EXPECT_NEAR(ac.propulsion.jsbsim_cg.x(), cgx * kIn, 1e-12);
+  EXPECT_NEAR(ac.propulsion.jsbsim_cg.z(), cgz * kIn, 1e-12);
+  // Geometry: wingarea 1171 ft^2, wingspan 94.7 ft, chord 12.31 ft.
+  EXPECT_NEAR(ac.geometry.S, 1171 * 0.3048 * 0.3048, 1e-9);
+  EXPECT_NEAR(ac.geometry.b, 94.7 * 0.3048, 1e-12);
+  EXPECT_NEAR(ac.geometry.c, 12.31 * 0.3048, 1e-12);
+  ASSERT_TRUE(ac.aerodynamics && ac.aerodynamics->jsbsim);
+  // AERORP (625, 0, 24) in from the CG in body axes, ft: ((cgx - 625), 0, (cgz - 24)) / 12.
+  EXPECT_NEAR(ac.aerodynamics->jsbsim->rp_from_cg_ft.x(), (cgx - 625) / 12, 1e-12);
+  EXPECT_NEAR(ac.aerodynamics->jsbsim->rp_from_cg_ft.z(), (cgz - 24) / 12, 1e-12);
+  EXPECT_GE(ac.jsbsim_files.size(), 2u);  // the aircraft and its engine file at least
+}
+
+// c172x's point masses (PILOT 190, CO-PILOT 140, PASSENGER 1 130, PASSENGER 2 106, LUGGAGE 120,
+// PesticideBomb 80 lb) on its emptywt 1454 lb, with the two tanks' 130 lb each when the
+// propulsion is flown.
+TEST(JsbsimAircraft, C172xMassIsEmptyPlusPointMasses) {
+  REQUIRE_JSBSIM(root);
+  const LoadedAircraft loaded = LoadAircraft(AircraftFile(root, "c172x"));
+  const double tanks = loaded.aircraft.propulsion.jsbsim ? 260.0 : 0.0;
+  const double w = 1454 + 190 + 140 + 130 + 106 + 120 + 80 + tanks;
+  EXPECT_NEAR(loaded.aircraft.mass, w * kLb, 1e-12 * w);
+  // The PesticideBomb at y = 144 in makes Ixy, Iyz that flightsim's tensor leaves out: a warning.
+  bool warned = false;
+  for (const std::string& m : loaded.warnings) warned |= m.find("Ixy") != std::string::npos;
+  EXPECT_TRUE(warned);
+  // Elevator travel: the actuator's clipto +-0.34 rad inside the aerosurface_scale's -28..23 deg.
+  EXPECT_DOUBLE_EQ(loaded.aircraft.controls.elevator.min, -0.34);
+  EXPECT_DOUBLE_EQ(loaded.aircraft.controls.elevator.max, 0.34);
+  // Aileron = -left (clipto -0.35..0.26) = right (-0.35..0.26): [-0.26, 0.26].
+  EXPECT_DOUBLE_EQ(loaded.aircraft.controls.aileron.min, -0.26);
+  EXPECT_DOUBLE_EQ(loaded.aircraft.controls.aileron.max, 0.26);
+  // Rudder: aerosurface_scale -16..16 deg times its gain 0.01745.
+  EXPECT_NEAR(loaded.aircraft.controls.rudder.max, 16 * 0.01745, 1e-15);
+}
+
+// The rudder's loads by hand from c172x.xml: CYdr 0.098, Cldr 0.0147, Cndr -0.043 (per rad, on
+// qbar Sw and bw), the side force in JSBSim's wind axes (beta 0: along y_B) moved from AERORP to
+// the CG. The difference of two states removes every other term.
+TEST(JsbsimAircraft, C172xRudderLoadsAreTheFilesTerms) {
+  REQUIRE_JSBSIM(root);
+  const Aircraft ac = LoadAircraft(AircraftFile(root, "c172x")).aircraft;
+  const double altitude = 1524, V = 50;
+  const Eigen::Vector3d v_B(V * std::cos(0.05), 0, V * std::sin(0.05));
+  const Eigen::Vector3d w_B = Eigen::Vector3d::Zero();
+  ControlVector<double> u0 = ControlVector<double>::Zero(), u1 = u0;
+  u1[kRudder] = 0.1;
+  const BodyLoads l0 = LoadsAt(ac, altitude, v_B, w_B, u0, 0);
+  const BodyLoads l1 = LoadsAt(ac, altitude, v_B, w_B, u1, 0);
+  // The ISA density (atmosphere.hpp, tested on its own) is not what this test checks.
+  const double qS = 0.5 * Isa(altitude).density * V * V * ac.geometry.S;
+  const Eigen::Vector3d r = ac.aerodynamics->jsbsim->rp_from_cg_ft * 0.3048;
+  const double dY = qS * 0.098 * 0.1;
+  // The same sums in another order: 1e-9 relative.
+  EXPECT_NEAR(l1.aero_force.y() - l0.aero_force.y(), dY, 1e-9 * std::abs(dY));
+  const double dL = qS * ac.geometry.b * 0.0147 * 0.1 - r.z() * dY;
+  const double dN = qS * ac.geometry.b * -0.043 * 0.1 + r.x() * dY;
+  EXPECT_NEAR(l1.aero_moment.x() - l0.aero_moment.x(), dL, 1e-9 * std::abs(dL));
+  EXPECT_NEAR(l1.aero_moment.z() - l0.aero_moment.z(), dN, 1e-9 * std::abs(dN));
+}
+
+// The c172x glides trimmed at 5,000 ft and 100 KCAS (without its piston engine it glides; with
+// it, it also flies level): a trim is an equilibrium of the model, whatever its numbers.
+TEST(JsbsimAircraft, C172xTrims) {
+  REQUIRE_JSBSIM(root);
+  const Aircraft ac = LoadAircraft(AircraftFile(root, "c172x")).aircraft;
+  TrimRequest r;
+  r.condition.altitude = 1524;
+  r.condition.speed = 55.0;  // m/s true, about 100 KCAS at 5,000 ft
+  r.glide = !ac.propulsion.jsbsim;
+  const OperatingPoint op = TrimAt(ac, r);
+  ASSERT_TRUE(op.trim);
+  // A light airplane's trim alpha at this speed: a few degrees.
+  EXPECT_GT(op.trim->alpha, -0.05);
+  EXPECT_LT(op.trim->alpha, 0.2);
+  const ModesAnalysis modes = AnalyzeModes(ac, op, Axes::kStability);
+  EXPECT_FALSE(modes.longitudinal.modes.empty());
+}
+
+std::string ErrorOf(const std::string& text, const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / name;
+  std::ofstream(p) << text;
+  try {
+    LoadAircraft(p.string());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(JsbsimAircraft, NotAJsbsimModelIsOneLine) {
+  const std::string m = ErrorOf("<?xml version=\"1.0\"?>\n<DAVEfunc/>\n", "fs_not_jsbsim.xml");
+  EXPECT_NE(m.find("fs_not_jsbsim.xml:2"), std::string::npos) << m;
+  EXPECT_NE(m.find("<fdm_config>"), std::string::npos) << m;
+  EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+}
+
+TEST(JsbsimAircraft, AnEntityIsRefused) {
+  const std::string m = ErrorOf(
+      "<?xml version=\"1.0\"?>\n<!DOCTYPE fdm_config [<!ENTITY x \"1\">]>\n<fdm_config>&x;"
+      "</fdm_config>\n",
+      "fs_entity.xml");
+  EXPECT_NE(m.find("fs_entity.xml"), std::string::npos) << m;
+  EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace flightsim
