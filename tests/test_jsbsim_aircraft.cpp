@@ -4,12 +4,14 @@
 // trim, and the bad-input classes as one-line errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "cli_runner.hpp"
 #include "flightsim/aircraft_file.hpp"
 #include "flightsim/analysis.hpp"
 #include "flightsim/atmosphere.hpp"
@@ -195,6 +197,46 @@ TEST(JsbsimAircraft, AnEntityIsRefused) {
       "fs_entity.xml");
   EXPECT_NE(m.find("fs_entity.xml"), std::string::npos) << m;
   EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+}
+
+// The command line takes a JSBSim file directly, with the condition from the flags.
+TEST(JsbsimAircraftCli, ModesOfTheC172x) {
+  REQUIRE_JSBSIM(root);
+  const std::string file = AircraftFile(root, "c172x");
+  const CliResult r = RunCli("modes " + file + " --altitude 1524 --cas 51.4 --glide --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("phugoid"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("short"), std::string::npos) << r.out;
+}
+
+TEST(JsbsimAircraftCli, NoConditionIsOneLine) {
+  REQUIRE_JSBSIM(root);
+  const CliResult r = RunCli("trim " + AircraftFile(root, "c172x") + " --altitude 1524");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("--altitude and a speed"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+// A YAML aircraft file names a JSBSim one beside its condition.
+TEST(JsbsimAircraft, YamlNamesAJsbsimFile) {
+  REQUIRE_JSBSIM(root);
+  const fs::path yaml = fs::temp_directory_path() / "fs_jsbsim_ref.yaml";
+  std::ofstream(yaml) << "name: c172x from YAML\njsbsim: {file: " << AircraftFile(root, "c172x")
+                      << ", flaps: 10}\ncondition: {altitude: 1524, speed: 55}\n";
+  const LoadedAircraft loaded = LoadAircraft(yaml.string());
+  EXPECT_EQ(loaded.aircraft.name, "c172x from YAML");
+  ASSERT_TRUE(loaded.aircraft.aerodynamics && loaded.aircraft.aerodynamics->jsbsim);
+  EXPECT_DOUBLE_EQ(*loaded.aircraft.condition.speed, 55);
+  // Another airframe block beside it is refused.
+  std::ofstream(yaml) << "name: x\nmass: 3\njsbsim: {file: " << AircraftFile(root, "c172x")
+                      << "}\ncondition: {altitude: 1524, speed: 55}\n";
+  try {
+    LoadAircraft(yaml.string());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mass: not allowed with jsbsim"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
