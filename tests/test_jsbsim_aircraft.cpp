@@ -23,6 +23,8 @@ namespace flightsim {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::CliResult;
+using testing::RunCli;
 
 // JSBSim's root (aircraft/, engine/): FLIGHTSIM_JSBSIM_ROOT, else the pinned package in the
 // source tree's .venv; empty when neither exists.
@@ -160,8 +162,10 @@ TEST(JsbsimAircraft, C172xTrims) {
   REQUIRE_JSBSIM(root);
   const Aircraft ac = LoadAircraft(AircraftFile(root, "c172x")).aircraft;
   TrimRequest r;
-  r.condition.altitude = 1524;
-  r.condition.speed = 55.0;  // m/s true, about 100 KCAS at 5,000 ft
+  Condition c;
+  c.altitude = 1524;
+  c.speed = 55.0;  // m/s true, about 100 KCAS at 5,000 ft
+  r.condition = c;
   r.glide = !ac.propulsion.jsbsim;
   const OperatingPoint op = TrimAt(ac, r);
   ASSERT_TRUE(op.trim);
@@ -169,7 +173,7 @@ TEST(JsbsimAircraft, C172xTrims) {
   EXPECT_GT(op.trim->alpha, -0.05);
   EXPECT_LT(op.trim->alpha, 0.2);
   const ModesAnalysis modes = AnalyzeModes(ac, op, Axes::kStability);
-  EXPECT_FALSE(modes.longitudinal.modes.empty());
+  EXPECT_FALSE(modes.modes.longitudinal.modes.empty());
 }
 
 std::string ErrorOf(const std::string& text, const std::string& name) {
