@@ -362,7 +362,8 @@ class Reader {
       item.own = PointMassOwnInertia(*pm, item.mass, file_);
       items.push_back(item);
     }
-    for (const jsbsim::TankMass& t : tanks_) items.push_back({t.mass, t.location_S, {}});
+    for (const jsbsim::TankMass& t : tanks_)
+      items.push_back({t.mass, t.location_S, Eigen::Matrix3d::Zero()});
     // FGMassBalance::Run: the CG is the weighted mean; the inertia the base's about the empty
     // CG plus every item's own and parallel-axis terms about the CG.
     double mass = 0;
@@ -492,15 +493,16 @@ class Reader {
     ac.controls.aileron = {std::max(-left.max, right.min), std::min(-left.min, right.max)};
   }
 
-  // A constant flightsim fixes for the whole flight (a metric, a configuration setting), by
-  // name; nothing when it is not one.
-  std::optional<double> ConstantOf(const std::string& p, const Aircraft& ac) const {
+  // The constants flightsim fixes for the whole flight: the metrics (FGAircraft::bind), the
+  // weight and the configuration settings (which the file's FCS would compute from commands).
+  std::vector<std::pair<std::string, double>> Constants(const Aircraft& ac) const {
     const double ft = kJsbsimFoot, ft2 = kJsbsimFoot * kJsbsimFoot;
     const double Sw = ac.geometry.S / ft2, bw = ac.geometry.b / ft, cbar = ac.geometry.c / ft;
     const double Sh = htail_area_ / ft2, lh = htail_arm_ / ft, Sv = vtail_area_ / ft2,
                  lv = vtail_arm_ / ft;
-    // FGAircraft::bind.
-    const std::pair<const char*, double> kMetrics[] = {
+    const Interval flaps = Reach("fcs/flap-pos-deg");
+    const double gear = options_.gear_down ? 1.0 : 0.0;
+    return {
         {"metrics/Sw-sqft", Sw},
         {"metrics/bw-ft", bw},
         {"metrics/cbarw-ft", cbar},
@@ -518,18 +520,15 @@ class Reader {
         {"aero/stall-hyst-norm", 0.0},
         {"fcs/flap-pos-deg", options_.flaps_deg},
         {"fcs/flap-pos-rad", options_.flaps_deg / kJsbsimRadToDeg},
+        {"fcs/flap-pos-norm", flaps.Bounded() && flaps.max > 0 ? options_.flaps_deg / flaps.max : 0},
+        {"fcs/flap-cmd-norm", flaps.Bounded() && flaps.max > 0 ? options_.flaps_deg / flaps.max : 0},
         {"fcs/speedbrake-pos-norm", options_.speedbrake},
+        {"fcs/speedbrake-cmd-norm", options_.speedbrake},
         {"fcs/spoiler-pos-norm", options_.spoilers},
-        {"gear/gear-pos-norm", options_.gear_down ? 1.0 : 0.0},
-        {"gear/gear-cmd-norm", options_.gear_down ? 1.0 : 0.0},
+        {"fcs/spoiler-cmd-norm", options_.spoilers},
+        {"gear/gear-pos-norm", gear},
+        {"gear/gear-cmd-norm", gear},
     };
-    for (const auto& [name, value] : kMetrics)
-      if (p == name) return value;
-    if (p == "fcs/flap-pos-norm") {
-      const Interval r = Reach("fcs/flap-pos-deg");
-      return r.Bounded() && r.max > 0 ? options_.flaps_deg / r.max : 0.0;
-    }
-    return std::nullopt;
   }
 
   void ReadAerodynamics(Aircraft& ac) {
@@ -543,6 +542,7 @@ class Reader {
     };
     for (const NamedQuantity& n : kQuantities)
       if (IsSurface(n.quantity)) input(n.property, n.quantity);
+    for (const auto& [p, v] : Constants(ac)) compiler.Constant(p, v);
     // Definitions: the aerodynamics' own functions, the systems' functions and components.
     for (const Element* f : Children(aero, "function"))
       compiler.Define(jsbsim::CanonicalProperty(AttributeOr(*f, "name")), *f, file_);
@@ -609,10 +609,6 @@ class Reader {
           bound = true;
         }
       if (bound) continue;
-      if (const std::optional<double> v = ConstantOf(p, ac)) {
-        compiler.Constant(p, *v);
-        continue;
-      }
       if (const Element* d = Declared(p)) {
         compiler.Constant(p, xml::ParseNumber(AttributeOr(*d, "value", "0")).value_or(0.0));
         continue;
