@@ -393,7 +393,8 @@ void RequireFiniteResult(const TrimResult& t, const ModelEvaluation<double>& ev)
 }  // namespace
 
 bool IsGlide(const Aircraft& ac, const TrimRequest& req) {
-  return req.glide || req.throttle || (ac.propulsion.engines.empty() && !ac.propulsion.daveml);
+  return req.glide || req.throttle ||
+         (ac.propulsion.engines.empty() && !ac.propulsion.daveml && !ac.propulsion.jsbsim);
 }
 
 TrimResult Trim(const Aircraft& ac, const TrimRequest& req) {

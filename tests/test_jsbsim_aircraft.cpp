@@ -156,8 +156,9 @@ TEST(JsbsimAircraft, C172xRudderLoadsAreTheFilesTerms) {
   EXPECT_NEAR(l1.aero_moment.z() - l0.aero_moment.z(), dN, 1e-9 * std::abs(dN));
 }
 
-// The c172x glides trimmed at 5,000 ft and 100 KCAS (without its piston engine it glides; with
-// it, it also flies level): a trim is an equilibrium of the model, whatever its numbers.
+// The c172x trimmed at 5,000 ft and 100 KCAS (gliding while its piston engine is not flown):
+// its PesticideBomb point mass (80 lb at y = 144 in) puts the CG 4.6 in right of the centre
+// line, so the trim holds aileron against the roll of the offset lift.
 TEST(JsbsimAircraft, C172xTrims) {
   REQUIRE_JSBSIM(root);
   const Aircraft ac = LoadAircraft(AircraftFile(root, "c172x")).aircraft;
@@ -172,8 +173,27 @@ TEST(JsbsimAircraft, C172xTrims) {
   // A light airplane's trim alpha at this speed: a few degrees.
   EXPECT_GT(op.trim->alpha, -0.05);
   EXPECT_LT(op.trim->alpha, 0.2);
+  EXPECT_LT(op.trim->residual, 1e-6);
+  // The offset CG rolls the airplane right (lift up, CG right of the lift): left-wing-down
+  // aileron, positive in flightsim's sign (docs/model.md).
+  EXPECT_GT(op.trim->aileron, 0.0);
+}
+
+// The 737 (turbines, symmetric) trims level at 5,000 ft and 250 KCAS and gives named modes.
+TEST(JsbsimAircraft, Boeing737TrimsLevelAndGivesModes) {
+  REQUIRE_JSBSIM(root);
+  const Aircraft ac = LoadAircraft(AircraftFile(root, "737")).aircraft;
+  TrimRequest r;
+  Condition c;
+  c.altitude = 1524;
+  c.speed = 135.0;  // m/s true, about 250 KCAS at 5,000 ft
+  r.condition = c;
+  const OperatingPoint op = TrimAt(ac, r);
+  ASSERT_TRUE(op.trim);
+  EXPECT_GT(op.trim->throttle, 0.0);
+  EXPECT_LT(op.trim->throttle, 1.0);
   const ModesAnalysis modes = AnalyzeModes(ac, op, Axes::kStability);
-  EXPECT_FALSE(modes.modes.longitudinal.modes.empty());
+  EXPECT_EQ(modes.modes.longitudinal.modes.size(), 2u);  // short period and phugoid
 }
 
 std::string ErrorOf(const std::string& text, const std::string& name) {
@@ -204,10 +224,10 @@ TEST(JsbsimAircraft, AnEntityIsRefused) {
 }
 
 // The command line takes a JSBSim file directly, with the condition from the flags.
-TEST(JsbsimAircraftCli, ModesOfTheC172x) {
+TEST(JsbsimAircraftCli, ModesOfThe737) {
   REQUIRE_JSBSIM(root);
-  const std::string file = AircraftFile(root, "c172x");
-  const CliResult r = RunCli("modes " + file + " --altitude 1524 --cas 51.4 --glide --json");
+  const std::string file = AircraftFile(root, "737");
+  const CliResult r = RunCli("modes " + file + " --altitude 1524 --cas 128.6 --json");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("phugoid"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("short"), std::string::npos) << r.out;
