@@ -15,6 +15,7 @@
 #include "flightsim/aircraft_file.hpp"
 #include "flightsim/analysis.hpp"
 #include "flightsim/atmosphere.hpp"
+#include "flightsim/dynamics.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/jsbsim_aircraft.hpp"
 #include "flightsim/types.hpp"
@@ -154,6 +155,26 @@ TEST(JsbsimAircraft, C172xRudderLoadsAreTheFilesTerms) {
   const double dN = qS * ac.geometry.b * -0.043 * 0.1 + r.x() * dY;
   EXPECT_NEAR(l1.aero_moment.x() - l0.aero_moment.x(), dL, 1e-9 * std::abs(dL));
   EXPECT_NEAR(l1.aero_moment.z() - l0.aero_moment.z(), dN, 1e-9 * std::abs(dN));
+}
+
+// The alphadot slope the dynamics solve with: c172x's one alphadot term, CLadot 1.7 on
+// qbar Sw alphadot ci2vel, is dCL/d(alphadot c / 2V) = 1.7 (lift in wind axes is flightsim's
+// stability-axis lift at beta 0); the second evaluation gives it from two runs of the program.
+TEST(JsbsimAircraft, C172xAlphadotSlopeIsCLadot) {
+  REQUIRE_JSBSIM(root);
+  const Aircraft ac = LoadAircraft(AircraftFile(root, "c172x")).aircraft;
+  ASSERT_TRUE(ac.aerodynamics->jsbsim->has_alphadot);
+  const double V = 50, alpha = 0.05;
+  const Eigen::Vector3d v_B(V * std::cos(alpha), 0, V * std::sin(alpha));
+  const AirData<double> air = ComputeAirData<double>(v_B, 1524.0, Environment{});
+  const Eigen::Vector3d w_B = Eigen::Vector3d::Zero();
+  const AeroInputs<double> in =
+      ComputeAeroInputs(ac.geometry, air, w_B, ControlVector<double>::Zero().eval());
+  bool matters = false;
+  const AeroCoefficients<double> c = AeroCoefficientsAt(ac, air, 1524.0, w_B, in, &matters);
+  EXPECT_TRUE(matters);
+  // A difference of two sums of about CL = 0.5: 1e-12.
+  EXPECT_NEAR(c.CL_alphadot_hat, 1.7, 1e-12);
 }
 
 // The c172x trimmed at 5,000 ft and 100 KCAS (gliding while its piston engine is not flown):
