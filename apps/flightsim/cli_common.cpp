@@ -49,14 +49,15 @@ void AddCommonOptions(CLI::App* cmd, CommonOptions& o) {
 Case LoadCase(const CommonOptions& o) {
   RegisterInput(o.aircraft_path);
   LoadedAircraft loaded = LoadAircraft(o.aircraft_path);
-  for (const std::string& w : loaded.warnings) std::cerr << "warning: " << Printable(w) << "\n";
   Case c{std::move(loaded.aircraft), {}, {}};
-  // A JSBSim model holds no flight condition: the flags give it.
-  if (c.aircraft.aerodynamics && c.aircraft.aerodynamics->jsbsim &&
-      (!o.altitude || !(o.speed || o.mach || o.eas || o.cas)))
+  // A JSBSim model read directly holds no flight condition (a YAML file naming one has its
+  // own): the flags give it.
+  if (c.aircraft.aerodynamics && c.aircraft.aerodynamics->jsbsim && !c.aircraft.condition.speed &&
+      !c.aircraft.condition.mach && (!o.altitude || !(o.speed || o.mach || o.eas || o.cas)))
     throw InputError(o.aircraft_path +
                      ": a JSBSim aircraft file has no flight condition: give --altitude and a "
                      "speed (--speed, --mach, --eas or --cas)");
+  for (const std::string& w : loaded.warnings) std::cerr << "warning: " << Printable(w) << "\n";
   c.condition = StartCondition(c.aircraft);
   ApplyConditionFlags(o, c.condition);
   c.given = {o.altitude.has_value(), o.speed || o.eas || o.cas, o.mach.has_value(),
