@@ -3,9 +3,12 @@
 // "Aircraft file (YAML)".
 #include "flightsim/aircraft_file.hpp"
 
+#include <algorithm>
+
 #include "aircraft_read.hpp"
 #include "flightsim/errors.hpp"
 #include "input_file.hpp"
+#include "jsbsim_aircraft_read.hpp"
 #include "yaml_reader.hpp"
 
 namespace flightsim {
@@ -23,16 +26,21 @@ LoadedAircraft ParseAircraft(const std::string& text, const std::string& file_na
   }
   const MapReader root(reader, *doc.root, "", 0, SchemaBlock(""));
   LoadedAircraft loaded;
-  loaded.aircraft = ReadAircraftBlocks(reader, root);
-  loaded.warnings = ResolveAircraft(reader, root, loaded.aircraft);
+  loaded.aircraft = ReadAircraftBlocks(reader, root, loaded.warnings);
+  for (std::string& w : ResolveAircraft(reader, root, loaded.aircraft))
+    loaded.warnings.push_back(std::move(w));
   return loaded;
 }
 
-LoadedAircraft LoadAircraft(const std::string& path) {
-  const std::string text = detail::ReadInputFile(
-      path, {"aircraft file", "an", detail::kMaxYamlFileBytes, "an aircraft is a few kB of YAML"});
-  LoadedAircraft loaded = ParseAircraft(text, path);
-  loaded.aircraft.files_read.insert(loaded.aircraft.files_read.begin(), path);
+LoadedAircraft LoadAircraft(const std::string& path, const JsbsimOptions& jsbsim) {
+  const std::string text =
+      detail::ReadInputFile(path, {"aircraft file", "an", detail::kMaxYamlFileBytes,
+                                   "an aircraft file is a few kB of YAML or a JSBSim model's XML"});
+  LoadedAircraft loaded = detail::LooksLikeXml(text)
+                              ? detail::ReadJsbsimAircraft(text, path, jsbsim)
+                              : ParseAircraft(text, path);
+  std::vector<std::string>& read = loaded.aircraft.files_read;
+  if (std::find(read.begin(), read.end(), path) == read.end()) read.insert(read.begin(), path);
   return loaded;
 }
 

@@ -4,12 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <sstream>
 #include <utility>
 
 #include "flightsim/errors.hpp"
+#include "input_file.hpp"
 #include "jsbsim_units.hpp"
 
 namespace flightsim::jsbsim {
@@ -29,12 +29,14 @@ struct Document {
 };
 
 Document ReadDocument(const std::string& path, const std::string& file, const xml::Element& at) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) Fail(file, at, "cannot read '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) Fail(file, at, "cannot read '" + path + "'");
-  return {path, xml::ReadTree(text.str(), path)};
+  std::string text;
+  try {
+    text = detail::ReadInputFile(path, {"JSBSim engine or thruster file", "a", xml::kMaxFileBytes,
+                                        "an engine file is a few kB of XML"});
+  } catch (const InputError& e) {
+    Fail(file, at, e.what());
+  }
+  return {path, xml::ReadTree(text, path)};
 }
 
 // The definition an <engine> or <thruster> element names: its file (found in `folders`) or, with

@@ -15,6 +15,10 @@ namespace flightsim {
 struct DavemlAerodynamics;  // daveml_aircraft.hpp
 struct DavemlPropulsion;
 struct TablesAerodynamics;  // tables_aerodynamics.hpp
+struct JsbsimAerodynamics;  // jsbsim_aircraft.hpp
+namespace jsbsim {
+struct Propulsion;  // jsbsim_propulsion.hpp
+}
 
 // Inertia tensor in body axes, notes eq. (2.6): I_B = [[Ixx, 0, -Ixz], [0, Iyy, 0], [-Ixz, 0,
 // Izz]].
@@ -48,6 +52,10 @@ struct Propulsion {
   Eigen::Vector3d angular_momentum = Eigen::Vector3d::Zero();  // h*, kg m^2/s (notes eq. 2.7)
   // `propulsion.daveml`: the thrust is this model's (then `engines` is empty).
   std::shared_ptr<const DavemlPropulsion> daveml;
+  // A JSBSim aircraft file's engines (then `engines` is empty), and the CG they act about, in
+  // the file's structural frame (x aft, y right, z up), m.
+  std::shared_ptr<const jsbsim::Propulsion> jsbsim;
+  Eigen::Vector3d jsbsim_cg = Eigen::Vector3d::Zero();
 };
 
 // Nondimensional build-up coefficients (interface "Aerodynamic axes and the precise model").
@@ -73,6 +81,9 @@ struct Aerodynamics {
   std::shared_ptr<const DavemlAerodynamics> daveml;
   // `aerodynamics.tables`: every coefficient is these tables' (then the terms above are 0).
   std::shared_ptr<const TablesAerodynamics> tables;
+  // A JSBSim aircraft file's aerodynamics: every coefficient is its axes' (then the terms above
+  // are 0).
+  std::shared_ptr<const JsbsimAerodynamics> jsbsim;
 };
 
 struct ControlLimit {
@@ -197,8 +208,8 @@ struct Aircraft {
   // from the working directory: `flightsim check` runs their check-cases.
   std::vector<std::string> daveml_files;
   // Every file read to build the aircraft, as opened (paths from the working directory): the
-  // aircraft file (LoadAircraft; not ParseAircraft's text), then each model it names, in the
-  // order read. The inputs an output must never replace.
+  // aircraft file (LoadAircraft; not ParseAircraft's text), then each model it names (DAVE-ML
+  // models; a JSBSim aircraft's XML, its engines' and thrusters' files), in the order read. The inputs an output must never replace.
   std::vector<std::string> files_read;
 };
 
