@@ -742,7 +742,12 @@ void Components(const xml::Element& root, const std::filesystem::path& aircraft_
            {aircraft_dir / "Systems", aircraft_dir.parent_path().parent_path() / "systems"}) {
         const std::filesystem::path path = dir / (*name + ".xml");
         if (!std::filesystem::exists(path)) continue;
-        trees.emplace_back(xml::ReadTree(ReadText(path), path.string()), path.string());
+        try {
+          trees.emplace_back(xml::ReadTree(ReadText(path), path.string()), path.string());
+        } catch (const InputError& e) {  // e.g. systems/GNCUtilities.xml's entity declarations
+          std::printf("  system file not read: %s\n", e.what());
+          break;
+        }
         at = trees.back().first.get();
         file = path.string();
         break;
