@@ -80,7 +80,14 @@ struct TrimResidual {
     using std::sin;
     const StateVector<T> x = TrimState(s, z);
     const ControlVector<T> u = TrimControls(s, z);
-    const StateVector<T> x_dot = StateDerivative(aircraft, x, u, env);
+    StateVector<T> x_dot;
+    try {
+      x_dot = StateDerivative(aircraft, x, u, env);
+    } catch (const NoSolutionError&) {
+      // The model has no value here (a JSBSim piston engine that stops at this throttle and
+      // airspeed): Ceres rejects the step and shortens it.
+      return false;
+    }
     // Accelerations over g; angular ones as the tangential acceleration at the reference
     // lengths (b/2 for roll and yaw, c/2 for pitch) over g.
     const double half_b = aircraft.geometry.b / 2, half_c = aircraft.geometry.c / 2;

@@ -6,6 +6,7 @@
 
 #include "flightsim/aerodynamics.hpp"
 #include "flightsim/air_data.hpp"
+#include "flightsim/atmosphere.hpp"
 #include "flightsim/aircraft.hpp"
 #include "flightsim/daveml_aircraft.hpp"
 #include "flightsim/environment.hpp"
@@ -100,15 +101,29 @@ AeroCoefficients<T> AeroCoefficientsAt(const Aircraft& ac, const AirData<T>& air
 }
 
 // The thrust from the aircraft's propulsion model: its engines, a DAVE-ML model or a JSBSim
-// model's engines (every engine at flightsim's throttle; the density altitude is the altitude,
-// flightsim's atmosphere being the standard one); `thrust` is the force's x component.
+// model's engines (every engine at flightsim's throttle, in the standard atmosphere at the
+// altitude, with the air's density: the density altitude is the altitude on a standard day);
+// `thrust` is the force's x component.
 template <typename T>
 PropulsionLoads<T> PropulsionAt(const Aircraft& ac, const AirData<T>& air, const T& altitude,
                                 const Vector3<T>& w_B, const ControlVector<T>& u) {
   if (ac.propulsion.jsbsim) {
+    using std::cos;
+    using std::sin;
+    const AtmosphereState<T> atm = Isa(altitude);
+    const T cos_beta = cos(air.beta);
+    const jsbsim::EngineConditions<T> conditions{
+        air.mach,
+        altitude,
+        atm.pressure,
+        atm.temperature,
+        air.rho,
+        atm.speed_of_sound,
+        Vector3<T>(air.V * cos(air.alpha) * cos_beta, air.V * sin(air.beta),
+                   air.V * sin(air.alpha) * cos_beta),
+        w_B};
     const jsbsim::PropulsionLoads<T> p = jsbsim::ComputePropulsionLoads(
-        *ac.propulsion.jsbsim, jsbsim::EngineAirData<T>{air.mach, altitude}, u[kThrottle],
-        Vector3<T>(ac.propulsion.jsbsim_cg.template cast<T>()));
+        *ac.propulsion.jsbsim, conditions, u[kThrottle], ac.propulsion.jsbsim_cg);
     return PropulsionLoads<T>{p.force_B, p.moment_B, p.force_B.x()};
   }
   if (ac.propulsion.daveml)
