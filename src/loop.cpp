@@ -17,11 +17,6 @@ namespace {
 
 using Complex = std::complex<double>;
 
-void CheckTimeConstant(double tau, const char* field) {
-  if (!(tau >= 0) || !std::isfinite(tau))
-    throw InputError(std::string(field) + ": must be >= 0 s (0: none), got " + FormatNumber(tau));
-}
-
 // Index of `name` in `names`, -1 if absent.
 int IndexOf(const std::vector<std::string>& names, const std::string& name) {
   const auto it = std::find(names.begin(), names.end(), name);
@@ -29,6 +24,16 @@ int IndexOf(const std::vector<std::string>& names, const std::string& name) {
 }
 
 }  // namespace
+
+void CheckTimeConstant(double tau, const std::string& field, bool zero_is_none) {
+  if (zero_is_none && tau == 0) return;
+  if (!(tau >= kMinTimeConstant && tau <= kMaxTimeConstant))
+    throw InputError(field + ": must be " + (zero_is_none ? "0 (none) or " : "") + "in [" +
+                     FormatNumber(kMinTimeConstant) + ", " + FormatNumber(kMaxTimeConstant) +
+                     "] s (a faster pole is past what the analysis resolves; flight-control "
+                     "elements lag by 1 ms or more), got " +
+                     FormatNumber(tau, tau < 1 ? kMinTimeConstant : kMaxTimeConstant));
+}
 
 namespace detail {
 
@@ -78,9 +83,7 @@ Compensator MakeCompensator(const LoopDesign& d) {
                        FormatNumber(kMaxLoopGain) + " (SI, per rad of error), got " +
                        FormatNumber(k, kMaxLoopGain));
   }
-  if (d.kd != 0 && !(d.derivative_filter > 0 && std::isfinite(d.derivative_filter)))
-    throw InputError("LoopDesign::derivative_filter: must be > 0 s with a derivative gain, got " +
-                     FormatNumber(d.derivative_filter));
+  if (d.kd != 0) CheckTimeConstant(d.derivative_filter, "LoopDesign::derivative_filter", false);
   CheckTimeConstant(d.sensor_lag, "LoopDesign::sensor_lag");
   CheckTimeConstant(d.washout, "LoopDesign::washout");
   CheckTimeConstant(d.actuator_lag, "LoopDesign::actuator_lag");
@@ -283,11 +286,20 @@ StateSpace OpenLoop(const LoopPlant& plant, const Compensator& k) {
 
 // MarginGrid and ComputeMargins: src/loop_margins.cpp.
 
-NyquistCount NyquistCriterion(const HessenbergRealization& h, const TransferFunction& tf) {
+double AxisBand(const std::vector<Complex>& open_loop_poles,
+                const std::vector<Complex>& closed_loop_poles) {
+  double scale = 1.0;
+  for (const std::vector<Complex>* poles : {&open_loop_poles, &closed_loop_poles})
+    for (const Complex& p : *poles) scale = std::max(scale, std::abs(p));
+  return kAxisBand * scale;
+}
+
+NyquistCount NyquistCriterion(const HessenbergRealization& h, const TransferFunction& tf,
+                              double band) {
   double scale = 1.0;
   for (const Complex& p : tf.poles) scale = std::max(scale, std::abs(p));
   for (const Complex& z : tf.zeros) scale = std::max(scale, std::abs(z));
-  const double sigma0 = 1e-9 * scale;
+  const double sigma0 = band;
   NyquistCount count;
   for (const Complex& p : tf.poles)
     if (p.real() > sigma0) ++count.open_loop_unstable;
@@ -326,10 +338,14 @@ LoopAnalysis AnalyzeLoop(const LoopPlant& plant, const LoopDesign& design) {
   a.open_loop_tf = ComputeTransferFunction(a.open_loop);
   a.open_loop_hessenberg = MakeHessenbergRealization(a.open_loop);
   a.margins = ComputeMargins(a.open_loop_hessenberg, a.open_loop_tf);
-  a.nyquist = NyquistCriterion(a.open_loop_hessenberg, a.open_loop_tf);
   a.closed_loop_poles = PolesOf(a.closed_loop.A);
   a.closed_loop_modes = ClosedLoopModeNamesAt(plant, a.compensator, 1.0, a.closed_loop_poles);
-  a.stable = AllPolesStable(a.closed_loop_poles);
+  // One band for the verdict, the poles listed and the Nyquist contour (AxisBand).
+  a.axis_band = AxisBand(a.open_loop_tf.poles, a.closed_loop_poles);
+  for (Complex& p : a.closed_loop_poles)
+    if (std::abs(p.real()) <= a.axis_band) p.real(0.0);
+  a.nyquist = NyquistCriterion(a.open_loop_hessenberg, a.open_loop_tf, a.axis_band);
+  a.stable = AllPolesStable(a.closed_loop_poles, a.axis_band);
   return a;
 }
 
@@ -341,13 +357,8 @@ std::vector<Complex> PolesOf(const Eigen::MatrixXd& A) {
   return ComputeTransferFunction(A_only).poles;  // eigenvalues of A, sorted
 }
 
-bool AllPolesStable(const std::vector<Complex>& poles) {
-  // Asymptotic stability: every pole left of the axis by more than rounding of the spectrum
-  // (an uncontrolled integrator at 0 computes as +-1e-14 and is not stable).
-  double scale = 1.0;
-  for (const Complex& p : poles) scale = std::max(scale, std::abs(p));
-  return std::all_of(poles.begin(), poles.end(),
-                     [&](Complex p) { return p.real() < -1e-10 * scale; });
+bool AllPolesStable(const std::vector<Complex>& poles, double band) {
+  return std::all_of(poles.begin(), poles.end(), [&](Complex p) { return p.real() < -band; });
 }
 
 ClosedLoopStep ReferenceStep(const LoopAnalysis& a, double amplitude,

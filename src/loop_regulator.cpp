@@ -72,7 +72,7 @@ DisturbanceResponse OpenLoopDisturbanceStep(const LoopPlant& plant, LoopInput in
     block.D = plant.gust_D;
   }
   const std::vector<std::complex<double>> poles = PolesOf(block.A);
-  return StepOf(block, poles, AllPolesStable(poles), amplitude, duration);
+  return StepOf(block, poles, AllPolesStable(poles, AxisBand(poles, {})), amplitude, duration);
 }
 
 }  // namespace flightsim

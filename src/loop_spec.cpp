@@ -9,6 +9,7 @@
 #include <iterator>
 #include <limits>
 #include <optional>
+#include <string>
 
 #include "flightsim/errors.hpp"
 #include "flightsim/types.hpp"
@@ -57,6 +58,9 @@ SpecStages MakeSpecStages(const LoopSpec& spec) {
   int k = 0;
   for (int i = 0; i < p; ++i) {
     const SpecFeedback& f = spec.feedback[i];
+    const std::string field = "LoopSpec::feedback[" + std::to_string(i) + "]";
+    CheckTimeConstant(f.lag, field + ".lag");
+    CheckTimeConstant(f.washout, field + ".washout");
     Row h = Row::Zero(ns + q);
     for (const auto& [name, gain] : f.gains) h(ns + IndexOf(spec.outputs, name)) += gain;
     Row z_s = h;
@@ -82,6 +86,10 @@ SpecStages MakeSpecStages(const LoopSpec& spec) {
   std::vector<Compensator> elements;
   int nj = 0;
   for (const SpecElement& e : spec.controller) {
+    if (e.kd != 0)
+      CheckTimeConstant(
+          e.derivative_filter,
+          "LoopSpec::controller[" + std::to_string(elements.size()) + "].derivative_filter", false);
     LoopDesign d;
     d.kp = e.kp, d.ki = e.ki, d.kd = e.kd, d.derivative_filter = e.derivative_filter;
     elements.push_back(MakeCompensator(d));
@@ -342,12 +350,20 @@ SpecAnalysis AnalyzeLoopSpec(const LinearizedAircraft& model, const LoopSpec& sp
   for (const Matrix* A : {&st.As, &st.Aj})
     for (const Complex& e : Eigenvalues(*A)) open.push_back(e);
   double scale = 1.0;
+  std::vector<Complex> closed;
   for (const Complex& e : open) scale = std::max(scale, std::abs(e));
-  for (const NamedPole& e : a.poles) scale = std::max(scale, std::abs(e.pole));
+  for (const NamedPole& e : a.poles) {
+    scale = std::max(scale, std::abs(e.pole));
+    closed.push_back(e.pole);
+  }
+  // One band for the verdict, the poles listed and the Nyquist contour (AxisBand, loop.hpp).
+  const double band = AxisBand(open, closed);
+  for (NamedPole& p : a.poles)
+    if (std::abs(p.pole.real()) <= band) p.pole.real(0.0);
   a.stable = std::all_of(a.poles.begin(), a.poles.end(),
-                         [&](const NamedPole& p) { return p.pole.real() < -1e-10 * scale; });
+                         [&](const NamedPole& p) { return p.pole.real() < -band; });
   // Generalized Nyquist (as NyquistCriterion, on det(I + F H) instead of 1 + L).
-  const double sigma0 = 1e-9 * scale;
+  const double sigma0 = band;
   for (const Complex& e : open) a.nyquist.open_loop_unstable += e.real() > sigma0;
   for (const NamedPole& e : a.poles) a.nyquist.closed_loop_unstable_poles += e.pole.real() > sigma0;
   const double total = detail::ArgumentChangeAlongContour(

@@ -282,6 +282,9 @@ BodeData Bode(const HessenbergRealization& h, const TransferFunction& tf,
   bode.phase_deg.resize(frequency.size());
   std::vector<Complex> work;
   const double gain_phase = tf.gain < 0 ? kPi : 0.0;
+  double roots = 1.0;  // the largest |root|
+  for (const std::vector<Complex>* r : {&tf.poles, &tf.zeros})
+    for (const Complex& root : *r) roots = std::max(roots, std::abs(root));
   double shift = 0.0;
   for (size_t k = 0; k < frequency.size(); ++k) {
     const Complex s(0.0, frequency[k]);
@@ -291,9 +294,29 @@ BodeData Bode(const HessenbergRealization& h, const TransferFunction& tf,
     for (const Complex& zero : tf.zeros) reference += CoarseArg(s - zero);
     for (const Complex& pole : tf.poles) reference -= CoarseArg(s - pole);
     double phase = std::arg(g);
+    double log_magnitude = std::log10(std::abs(g));
+    // Far above every root (1e3 times the largest), G(i w) is gain / (i w)^r to within 1e-3 of
+    // a root's size, and the Hessenberg solve loses it: its leading term is the rounding of the
+    // Markov parameters that are exactly 0 (eps |C| |B| / w against |gain| / w^r), and at
+    // w ~ 1e308 the value underflows to 0 (-inf dB). There G(i w) comes from its factors, in
+    // logarithms (gain prod(i w - z) / prod(i w - p): each factor is a finite double for every
+    // finite w), also wherever the solve under- or overflows.
+    if (tf.gain != 0.0 &&
+        (frequency[k] > 1e3 * roots || !(std::abs(g) > 0.0) || !std::isfinite(std::abs(g)))) {
+      log_magnitude = std::log10(std::abs(tf.gain));
+      phase = gain_phase;
+      for (const Complex& zero : tf.zeros) {
+        log_magnitude += std::log10(std::abs(s - zero));
+        phase += std::arg(s - zero);
+      }
+      for (const Complex& pole : tf.poles) {
+        log_magnitude -= std::log10(std::abs(s - pole));
+        phase -= std::arg(s - pole);
+      }
+    }
     phase += 2.0 * kPi * std::round((reference - phase) / (2.0 * kPi));
     if (k == 0) shift = -2.0 * kPi * std::ceil((phase - kPi) / (2.0 * kPi));
-    bode.magnitude_db[k] = 20.0 * std::log10(std::abs(g));
+    bode.magnitude_db[k] = 20.0 * log_magnitude;
     bode.phase_deg[k] = (phase + shift) / kDegToRad;
   }
   return bode;

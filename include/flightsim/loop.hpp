@@ -36,6 +36,25 @@ namespace flightsim {
 // high-frequency gain of the derivative term at kd / tau_d = 100 kd.
 inline constexpr double kDefaultDerivativeFilter = 0.01;
 
+// The range of a loop's time constants (a sensor or actuator lag, a washout, a derivative
+// filter), s: 0 (none; the derivative filter has no "none") or within [kMinTimeConstant,
+// kMaxTimeConstant]. The floor: the fastest flight-control hardware lags by about 1 ms (rate
+// gyros, electric actuators, a 1 kHz digital filter), so 1 us is 1000 times faster, its effect
+// on the aircraft's poles (of order tau lambda) below 1e-5 of them; and below it the pole at
+// -1/tau is beyond what the analysis resolves: the eigenvalue problem's rounding grows as
+// eps / tau, and the transfer function takes any root within 1e-10 of the spectral scale of 0
+// for an integrator (transfer.hpp), which at tau = 1e-6 s is 1e-4 rad/s, slower than any mode
+// of an aircraft (a near-neutral spiral: the 747's is 4.3e-3 rad/s) but at 1e-9 s the phugoid.
+// (Past it: at 1e-9 s the margins lose their crossovers, at 1e-30 s rounding of 1e14 makes
+// spurious unstable poles, at 1e-300 s the QR iteration does not converge.) The ceiling, 1e4 s
+// (2.8 h), is slower than any mode of an aircraft, as the loop spec file's range.
+inline constexpr double kMinTimeConstant = 1e-6;
+inline constexpr double kMaxTimeConstant = 1e4;
+
+// Throws InputError naming `field` unless tau is 0 (where zero_is_none) or within
+// [kMinTimeConstant, kMaxTimeConstant] s.
+void CheckTimeConstant(double tau, const std::string& field, bool zero_is_none = true);
+
 // The largest |gain| of a loop (kp, ki, kd, the sensor gain, a measured signal's gain): 1e6 rad
 // of control per rad of error is far past any control's range already; near 1e308 the closed
 // loop's matrix overflows and its eigenvalues are not computed (QR does not converge).
@@ -74,7 +93,8 @@ struct Compensator {
 };
 
 // Throws InputError (naming the LoopDesign field) for a gain not finite or beyond kMaxLoopGain, a
-// negative time constant, a zero derivative filter with kd != 0, or a sign other than -1 and +1.
+// time constant outside CheckTimeConstant's range (the derivative filter where kd != 0, and never
+// 0), or a sign other than -1 and +1.
 Compensator MakeCompensator(const LoopDesign& design);
 
 // The plant of the loop: the block from the control to the measured signal, and the gust
@@ -157,17 +177,29 @@ StabilityMargins ComputeMargins(const HessenbergRealization& open_loop,
                                 const TransferFunction& open_loop_tf);
 std::vector<double> MarginGrid(const TransferFunction& open_loop_tf);
 
+// The band about the imaginary axis in which a computed pole is on the axis to rounding, as a
+// fraction of the spectral scale max(1, |pole|) over the open and the closed loop's poles: twice
+// the transfer function's 1e-10 that sets a root to 0 (transfer.hpp), so a root set to 0 is
+// always inside it. The verdict and the Nyquist count share it: a loop is stable where every
+// closed-loop pole is left of -band, the Nyquist contour is Re s = +band, and a closed-loop pole
+// inside the band is listed with real part 0 (neither stable nor counted in Z). With every time
+// constant at least kMinTimeConstant, the band stays below 2e-4 rad/s unless the gains move a
+// pole past 1e6 rad/s.
+inline constexpr double kAxisBand = 2e-10;
+double AxisBand(const std::vector<std::complex<double>>& open_loop_poles,
+                const std::vector<std::complex<double>>& closed_loop_poles);
+
 // Nyquist criterion: Z = N + P, with P the open-loop poles in the right half-plane, N the
 // clockwise encirclements of -1 by L(s) as s runs up the imaginary axis (indented to the right
-// of poles on it: the contour is Re s = sigma_0, a tiny 1e-9 of the spectral scale), counted by
-// the unwrapped argument of 1 + L, and Z the closed-loop poles it predicts in the right half.
+// of poles on it: the contour is Re s = band, AxisBand), counted by the unwrapped argument of
+// 1 + L, and Z the closed-loop poles it predicts right of the band.
 struct NyquistCount {
   int open_loop_unstable = 0;    // P
   int encirclements = 0;         // N, clockwise positive
   int closed_loop_unstable = 0;  // Z = N + P
 };
 NyquistCount NyquistCriterion(const HessenbergRealization& open_loop,
-                              const TransferFunction& open_loop_tf);
+                              const TransferFunction& open_loop_tf, double band);
 
 // Nyquist and Nichols data of L(i w) over a frequency grid (phase unwrapped as Bode() does).
 struct LoopFrequencyData {
@@ -202,10 +234,10 @@ std::vector<std::string> ClosedLoopModeNamesAt(const LoopPlant& plant,
 
 // The eigenvalues of a closed loop's A, sorted by real part then imaginary part (conjugates
 // adjacent, upper first); and asymptotic stability: every pole left of the imaginary axis by
-// more than 1e-10 of the spectrum's scale max(1, |poles|) (an uncontrolled integrator at 0
-// computes as +-1e-14 and is not stable).
+// more than `band` (AxisBand; an uncontrolled integrator at 0 computes as +-1e-14 and is not
+// stable).
 std::vector<std::complex<double>> PolesOf(const Eigen::MatrixXd& A);
-bool AllPolesStable(const std::vector<std::complex<double>>& poles);
+bool AllPolesStable(const std::vector<std::complex<double>>& poles, double band);
 
 // The whole analysis of one loop.
 struct LoopAnalysis {
@@ -218,7 +250,8 @@ struct LoopAnalysis {
   NyquistCount nyquist;
   std::vector<std::complex<double>> closed_loop_poles;  // eigenvalues of closed_loop.A
   std::vector<std::string> closed_loop_modes;           // ClosedLoopModeNames, per pole
-  bool stable = false;  // every pole with Re < -1e-10 max(1, |poles|)
+  double axis_band = 0;  // AxisBand of the open and closed loop's poles, 1/s
+  bool stable = false;   // every pole with Re < -axis_band
 };
 LoopAnalysis AnalyzeLoop(const LoopPlant& plant, const LoopDesign& design);
 

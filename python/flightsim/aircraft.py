@@ -5,6 +5,9 @@ import re
 
 from . import _flightsim
 from ._flightsim import InputError
+from ._numbers import number, optional_number
+
+_number = number
 from .linear import LinearModel
 from . import frequency
 from .response import history_inputs, respond
@@ -41,7 +44,7 @@ def _cg(cg):
         number = match.group(1)
         # As the command line: a decimal exponent where it can be, so '21.26%' is 0.2126.
         return None, float(number) / 100.0 if "e" in number.lower() else float(number + "e-2")
-    return float(cg), None
+    return _number("cg", cg), None
 
 
 class Aircraft:
@@ -86,10 +89,12 @@ class Aircraft:
         file's ``configuration.h`` needed). Returns an :class:`OperatingPoint`.
         """
         cg_metres, cg_mac = _cg(cg)
+        numbers = {k: optional_number(k, v) for k, v in (
+            ("altitude", altitude), ("speed", speed), ("mach", mach), ("gamma", gamma),
+            ("turn_rate", turn_rate), ("bank", bank), ("sideslip", sideslip),
+            ("load_factor", load_factor), ("throttle", throttle), ("mass", mass))}
         return OperatingPoint(self, _flightsim.trim(
-            self._native, altitude=altitude, speed=speed, mach=mach, gamma=gamma,
-            turn_rate=turn_rate, bank=bank, sideslip=sideslip, load_factor=load_factor,
-            glide=glide, throttle=throttle, mass=mass, cg=cg_metres, cg_mac=cg_mac))
+            self._native, glide=bool(glide), cg=cg_metres, cg_mac=cg_mac, **numbers))
 
     def reference(self):
         """The reference condition of a file with ``stability_derivatives`` only (no trim):
@@ -165,7 +170,7 @@ class OperatingPoint:
         model of a derivatives file (stability axes). At a trim it has the output signals
         (``outputs``: nz, nz_sensor at ``sensor_x`` m ahead of the centre of mass, altitude,
         gamma, ay, V, alpha, beta), as ``linearize --json --sensor-x``."""
-        return LinearModel(self._native.linearize(axes, sensor_x=sensor_x))
+        return LinearModel(self._native.linearize(axes, sensor_x=number("sensor_x", sensor_x)))
 
     def modes(self, axes="stability"):
         """The modal analysis, as ``flightsim modes --json``: a list of :class:`Mode`,
@@ -311,4 +316,5 @@ class OperatingPoint:
             raise InputError("sensor_x: places the nz_sensor column of outputs=True; give "
                              "outputs=True")
         return respond(self, model, shape, duration, rate, rtol, atol, method, wind,
-                       bool(outputs), 0.0 if sensor_x is None else float(sensor_x), **inputs)
+                       bool(outputs), 0.0 if sensor_x is None else number("sensor_x", sensor_x),
+                       **inputs)

@@ -4,15 +4,12 @@ cluster."""
 import os
 
 from . import _flightsim
+from ._numbers import number, number_list, optional_number
 from .aircraft import _cg
 
 # The grid's axes in its nested order (the compiled sweep's keywords): the altitude, the speed
 # or the Mach number, the mass, the centre of mass in metres or in fractions of the chord.
 _AXES = ("altitudes", "speeds", "machs", "masses", "cgs", "cg_macs")
-
-
-def _values(v):
-    return [] if v is None else [float(x) for x in (v if hasattr(v, "__iter__") else [v])]
 
 
 def _is_grid(v):
@@ -32,9 +29,9 @@ def _loading(mass, cg):
     (fractions of the chord, from strings "25%")."""
     out = {"mass": None, "cg": None, "cg_mac": None}
     if _is_grid(mass):
-        out["masses"] = [float(m) for m in mass]
+        out["masses"] = number_list("mass", mass)
     elif mass is not None:
-        out["mass"] = float(mass)
+        out["mass"] = number("mass", mass)
     if _is_grid(cg):
         values = [_cg(c) for c in cg]
         if any(metres is None for metres, _ in values) and \
@@ -100,10 +97,11 @@ def sweep(path, altitude=None, speed=None, mach=None, client=None, chunk_altitud
     """
     path = os.fspath(path)
     loading = _loading(mass, cg)
-    grid = {"altitudes": _values(altitude), "speeds": _values(speed), "machs": _values(mach),
+    grid = {"altitudes": number_list("altitude", altitude),
+            "speeds": number_list("speed", speed), "machs": number_list("mach", mach),
             "masses": loading.pop("masses", []), "cgs": loading.pop("cgs", []),
             "cg_macs": loading.pop("cg_macs", [])}
-    flight = dict(glide=glide, throttle=throttle, **loading)
+    flight = dict(glide=bool(glide), throttle=optional_number("throttle", throttle), **loading)
     chunks = _chunks(grid, max(1, int(chunk_altitudes)))
     if client is None or len(chunks) == 1:
         native, _ = _flightsim.load(path)

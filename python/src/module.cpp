@@ -619,7 +619,7 @@ PYBIND11_MODULE(_flightsim, m) {
         return TransferDict(WithoutGil([&] { return TransferAt(p, input, output, frequencies); }));
       },
       "point"_a, "input"_a, "output"_a, "frequencies"_a = std::vector<double>{});
-  m.def("log_space", &LogSpace, "w_min"_a, "w_max"_a, "points"_a);
+  m.def("log_space", &FrequencyGrid, "w_min"_a, "w_max"_a, "points"_a);
   m.def(
       "loop",
       [](const OperatingPoint& p, const std::string& input,

@@ -31,6 +31,9 @@ std::string KeywordsForFields(std::string message) {
   replace_all("ComputeRootLocus(min_gain, max_gain)", "min_gain, max_gain");
   replace_all("ComputeRootLocus(points)", "points");
   replace_all("DisturbanceStep(amplitude)", "disturbance_amplitude");
+  replace_all("LogSpace(w_min)", "wmin");
+  replace_all("LogSpace(w_max)", "wmax");
+  replace_all("LogSpace(points)", "points");
   for (std::string_view prefix : {"TrimRequest::", "Condition::", "SimulationOptions::",
                                   "LoopDesign::", "Loading::", "ResponseRequest::"})
     replace_all(prefix, "");
@@ -136,6 +139,10 @@ ModalAnalysis Analyse(const OperatingPoint& p, Axes axes) {
 
 StabilityDerivativeSet Derivatives(const OperatingPoint& p) {
   return InKeywords([&] { return DerivativesAt(*p.aircraft, p.point); });
+}
+
+std::vector<double> FrequencyGrid(double w_min, double w_max, int points) {
+  return InKeywords([&] { return LogSpace(w_min, w_max, points); });
 }
 
 Transfer TransferAt(const OperatingPoint& p, const std::string& input, const std::string& output,

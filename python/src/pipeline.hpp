@@ -104,6 +104,9 @@ struct Transfer {
 Transfer TransferAt(const OperatingPoint& point, const std::string& input,
                     const std::string& output, const std::vector<double>& frequencies = {});
 
+// LogSpace(w_min, w_max, points) with its messages in the keywords wmin, wmax, points.
+std::vector<double> FrequencyGrid(double w_min, double w_max, int points);
+
 // The loop from `input` to the measured combination (SignalLoopPlantAt: body axes; an output signal
 // such as nz, nz_sensor at `sensor_x` m ahead of the centre of mass, the block of its C and D
 // rows) closed by `design` (AnalyzeLoop), and either a step of `reference` in r on the closed
