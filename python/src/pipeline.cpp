@@ -31,11 +31,38 @@ std::string KeywordsForFields(std::string message) {
   replace_all("ComputeRootLocus(min_gain, max_gain)", "min_gain, max_gain");
   replace_all("ComputeRootLocus(points)", "points");
   replace_all("DisturbanceStep(amplitude)", "disturbance_amplitude");
-  replace_all("LogSpace(w_min)", "wmin");
-  replace_all("LogSpace(w_max)", "wmax");
-  replace_all("LogSpace(points)", "points");
-  for (std::string_view prefix : {"TrimRequest::", "Condition::", "SimulationOptions::",
-                                  "LoopDesign::", "Loading::", "ResponseRequest::"})
+  // Every other field or function a message of a Python call can name, by its keyword.
+  static constexpr std::pair<std::string_view, std::string_view> kKeywords[] = {
+      {"LogSpace(w_min)", "wmin"},
+      {"LogSpace(w_max)", "wmax"},
+      {"LogSpace(points)", "points"},
+      {"OutputSignalsAt: sensor_x", "sensor_x:"},
+      {"MakeStateSpace(input)", "input"},
+      {"MakeStateSpace(output)", "output"},
+      {"OutputSignalBlock(input)", "input"},
+      {"OutputSignalBlock(output)", "output"},
+      {"OutputSignalBlockAt(measure)", "output/measure"},
+      {"MakeLoopPlant(measure)", "output/measure"},
+      {"ReferenceStep(amplitude)", "reference"},
+      {"RegulatorResponsesOf(disturbance)", "disturbance"},
+      {"StepInput(start)", "start"},
+      {"ImpulseInput(start)", "start"},
+      {"DoubletInput(start)", "start"},
+      {"ImpulseInput(width)", "width"},
+      {"DoubletInput(width)", "width"},
+      {"IntegrationSpan::t_final", "duration"},
+      {"IntegrationSpan::rate", "rate"},
+      {"InputHistory::AddWind", "wind"},
+      {"SweepRequest::altitudes", "altitude"},
+      {"SweepRequest::speeds", "speed"},
+      {"SweepRequest::machs", "mach"},
+      {"SweepRequest::masses", "mass"},
+      {"SweepRequest::cgs", "cg"},
+  };
+  for (const auto& [field, keyword] : kKeywords) replace_all(field, keyword);
+  for (std::string_view prefix :
+       {"TrimRequest::", "Condition::", "SimulationOptions::", "LoopDesign::", "Loading::",
+        "ResponseRequest::", "IntegratorOptions::"})
     replace_all(prefix, "");
   return message;
 }
