@@ -130,8 +130,10 @@ TEST(LoopEdges, ASpecsTimeConstantsHaveTheSameRange) {
 
 // At the floor the lag is what it should be, a pole at -1/tau that leaves the aircraft's alone:
 // the poles, the verdict, the Nyquist count and the headline margins of the yaw damper without a
-// sensor lag, to 1e-5 (a lag tau moves a pole lambda by about tau |lambda|^2 |dlambda/dk|, below
-// 1e-6 * 10 for poles under 3 rad/s; the margins' refinement is to 1e-10).
+// sensor lag: each pole to tau |lambda|^2 + 1e-9 (1/(tau s + 1) = 1 - tau s + ... changes the
+// loop gain at lambda by tau |lambda| relative, which moves a pole the loop has moved from the
+// plant's by about tau |lambda|^2: 1.2e-5 measured for the actuator at -8.85 against 7.8e-5; the
+// 1e-9 is rounding), the margins to 1e-4 (the lag's phase at 1.5 rad/s is 8.6e-5 deg).
 TEST(LoopEdges, AtTheFloorTheLagLeavesTheAircraftsPoles) {
   const LoopPlant plant = MakeLoopPlant(Model747(), "rudder", {{"r", 1.0}});
   const LoopAnalysis none = AnalyzeLoop(plant, YawDamper(0));
@@ -142,7 +144,8 @@ TEST(LoopEdges, AtTheFloorTheLagLeavesTheAircraftsPoles) {
   ASSERT_EQ(floor.closed_loop_poles.size(), none.closed_loop_poles.size() + 1);
   EXPECT_NEAR(floor.closed_loop_poles.front().real(), -1.0 / kMinTimeConstant, 1.0);  // the lag
   for (std::size_t i = 0; i < none.closed_loop_poles.size(); ++i)
-    EXPECT_LT(std::abs(floor.closed_loop_poles[i + 1] - none.closed_loop_poles[i]), 1e-5)
+    EXPECT_LT(std::abs(floor.closed_loop_poles[i + 1] - none.closed_loop_poles[i]),
+              kMinTimeConstant * std::norm(none.closed_loop_poles[i]) + 1e-9)
         << none.closed_loop_poles[i] << " vs " << floor.closed_loop_poles[i + 1];
   ASSERT_TRUE(floor.margins.gain_margin && floor.margins.phase_margin);
   EXPECT_NEAR(floor.margins.gain_margin->gain_margin_db, none.margins.gain_margin->gain_margin_db,
@@ -208,12 +211,14 @@ TEST(LoopEdges, TheFrequencyResponseIsFiniteUpToTheLargestDouble) {
   const BodeData bode = Bode(h, tf, w);
   for (std::size_t k = 0; k < w.size(); ++k) {
     ASSERT_TRUE(std::isfinite(bode.magnitude_db[k])) << w[k];
-    // |gain| / w^2 beyond 1e3 times the roots (|roots| <= 1 here): to 1e-3 dB at 1e4 rad/s
-    // (the roots' share, 20 log10(1 + (1/1e4)^2) ~ 1e-7 dB, and the zeros' ~ 1e-4 dB).
-    if (w[k] >= 1e4)
+    // |gain| / w^2 from 1e4 rad/s on (|roots| <= 1 here): to 1e-3 dB (the roots' share is
+    // second order in |root| / w, ~1e-7 dB at 1e4 rad/s for the conjugate pairs and the real
+    // zeros alike; the rounding of -12000 dB is 1e-12 dB).
+    if (w[k] >= 1e4) {
       EXPECT_NEAR(bode.magnitude_db[k], 20 * std::log10(std::abs(tf.gain)) - 40 * std::log10(w[k]),
-                  1e-3 * std::max(1.0, std::log10(w[k])))
+                  1e-3)
           << w[k];
+    }
   }
   // The two ways agree where they meet (990 rad/s from the Hessenberg solve, 1010 from the
   // factors): 40 dB a decade over log10(1010 / 990) = 0.0087 decade is 0.35 dB; to 0.01 dB.
