@@ -130,10 +130,11 @@ TEST(LoopEdges, ASpecsTimeConstantsHaveTheSameRange) {
 
 // At the floor the lag is what it should be, a pole at -1/tau that leaves the aircraft's alone:
 // the poles, the verdict, the Nyquist count and the headline margins of the yaw damper without a
-// sensor lag: each pole to tau |lambda|^2 + 1e-9 (1/(tau s + 1) = 1 - tau s + ... changes the
-// loop gain at lambda by tau |lambda| relative, which moves a pole the loop has moved from the
-// plant's by about tau |lambda|^2: 1.2e-5 measured for the actuator at -8.85 against 7.8e-5; the
-// 1e-9 is rounding), the margins to 1e-4 (the lag's phase at 1.5 rad/s is 8.6e-5 deg).
+// sensor lag: each pole to 10 tau max(1, |lambda|)^2 (1/(tau s + 1) = 1 - tau s + ... changes
+// the loop gain at lambda by tau |lambda| relative, which moves a pole by about that times
+// |k dlambda/dk|, of order max(1, |lambda|); the factor 10 for that order: measured 1.2e-5 for
+// the actuator at -8.85, 9.8e-7 for the roll pair at 0.94 rad/s), the margins to 1e-4 (the lag's
+// phase at 1.5 rad/s is 8.6e-5 deg).
 TEST(LoopEdges, AtTheFloorTheLagLeavesTheAircraftsPoles) {
   const LoopPlant plant = MakeLoopPlant(Model747(), "rudder", {{"r", 1.0}});
   const LoopAnalysis none = AnalyzeLoop(plant, YawDamper(0));
@@ -145,7 +146,7 @@ TEST(LoopEdges, AtTheFloorTheLagLeavesTheAircraftsPoles) {
   EXPECT_NEAR(floor.closed_loop_poles.front().real(), -1.0 / kMinTimeConstant, 1.0);  // the lag
   for (std::size_t i = 0; i < none.closed_loop_poles.size(); ++i)
     EXPECT_LT(std::abs(floor.closed_loop_poles[i + 1] - none.closed_loop_poles[i]),
-              kMinTimeConstant * std::norm(none.closed_loop_poles[i]) + 1e-9)
+              10 * kMinTimeConstant * std::max(1.0, std::norm(none.closed_loop_poles[i])))
         << none.closed_loop_poles[i] << " vs " << floor.closed_loop_poles[i + 1];
   ASSERT_TRUE(floor.margins.gain_margin && floor.margins.phase_margin);
   EXPECT_NEAR(floor.margins.gain_margin->gain_margin_db, none.margins.gain_margin->gain_margin_db,
