@@ -677,7 +677,11 @@ PYBIND11_MODULE(_flightsim, m) {
           else if (shape == "history")
             a.inputs = ParseInputHistory(history, source);
           else
-            a.inputs = PulseHistory(shape, input, amplitude, width, start);
+            try {
+              a.inputs = PulseHistory(shape, input, amplitude, width, start);
+            } catch (const InputError& e) {
+              throw InputError(KeywordsForFields(e.what()));
+            }
           // Unless given, the history's last time (sim), else 60 s, as the command line.
           const double last = shape == "history" ? a.inputs.rows().back().t : 0.0;
           a.options.duration = duration.value_or(last > 0.0 ? last : 60.0);

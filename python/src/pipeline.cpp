@@ -16,8 +16,6 @@
 
 namespace flightsim::python {
 
-namespace {
-
 // The library's messages name API fields (TrimRequest::bank, Condition::altitude, ...); a
 // Python user gave keywords of the same names (bank=..., altitude=...), so the prefix goes.
 // Loading::cg_mac is the keyword cg given as a percentage of the mean aerodynamic chord.
@@ -66,6 +64,8 @@ std::string KeywordsForFields(std::string message) {
     replace_all(prefix, "");
   return message;
 }
+
+namespace {
 
 // Runs a library call, its InputError's message in keywords (a CoupledFlightError stays one).
 template <typename F>

@@ -104,6 +104,9 @@ struct Transfer {
 Transfer TransferAt(const OperatingPoint& point, const std::string& input,
                     const std::string& output, const std::vector<double>& frequencies = {});
 
+// A library message with the API fields and functions it names replaced by the Python keywords.
+std::string KeywordsForFields(std::string message);
+
 // LogSpace(w_min, w_max, points) with its messages in the keywords wmin, wmax, points.
 std::vector<double> FrequencyGrid(double w_min, double w_max, int points);
 
