@@ -67,8 +67,10 @@ NEEDS = {("step", "sensor_x"): {"outputs": True}}
 # Where the message names the quantity the keyword sets rather than the keyword: the condition's
 # limits are in Mach and speed whichever was given ("Mach 3.4e+305 is past 0.95" for speed=1e308,
 # "speed 1.46e-321 m/s is below 1 m/s" for mach=5e-324), and a pulse's amplitude is checked as
-# the control it moves ("elevator: trim ... plus the input reaches inf deg ... beyond its limit").
-ALIASES = {"speed": r"speed|Mach", "mach": r"mach|Mach|speed", "amplitude": r"amplitude|elevator"}
+# the control it moves ("elevator: trim ... plus the input reaches inf deg ... beyond its limit"),
+# as is an impulse's height amplitude / width (inf for width=5e-324).
+ALIASES = {"speed": r"speed|Mach", "mach": r"mach|Mach|speed", "amplitude": r"amplitude|elevator",
+           "width": r"width|elevator"}
 
 
 def _finite(value):
