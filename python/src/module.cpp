@@ -619,7 +619,7 @@ PYBIND11_MODULE(_flightsim, m) {
         return TransferDict(WithoutGil([&] { return TransferAt(p, input, output, frequencies); }));
       },
       "point"_a, "input"_a, "output"_a, "frequencies"_a = std::vector<double>{});
-  m.def("log_space", &LogSpace, "w_min"_a, "w_max"_a, "points"_a);
+  m.def("log_space", &FrequencyGrid, "w_min"_a, "w_max"_a, "points"_a);
   m.def(
       "loop",
       [](const OperatingPoint& p, const std::string& input,
@@ -677,7 +677,11 @@ PYBIND11_MODULE(_flightsim, m) {
           else if (shape == "history")
             a.inputs = ParseInputHistory(history, source);
           else
-            a.inputs = PulseHistory(shape, input, amplitude, width, start);
+            try {
+              a.inputs = PulseHistory(shape, input, amplitude, width, start);
+            } catch (const InputError& e) {
+              throw InputError(KeywordsForFields(e.what()));
+            }
           // Unless given, the history's last time (sim), else 60 s, as the command line.
           const double last = shape == "history" ? a.inputs.rows().back().t : 0.0;
           a.options.duration = duration.value_or(last > 0.0 ? last : 60.0);

@@ -16,8 +16,6 @@
 
 namespace flightsim::python {
 
-namespace {
-
 // The library's messages name API fields (TrimRequest::bank, Condition::altitude, ...); a
 // Python user gave keywords of the same names (bank=..., altitude=...), so the prefix goes.
 // Loading::cg_mac is the keyword cg given as a percentage of the mean aerodynamic chord.
@@ -31,11 +29,43 @@ std::string KeywordsForFields(std::string message) {
   replace_all("ComputeRootLocus(min_gain, max_gain)", "min_gain, max_gain");
   replace_all("ComputeRootLocus(points)", "points");
   replace_all("DisturbanceStep(amplitude)", "disturbance_amplitude");
-  for (std::string_view prefix : {"TrimRequest::", "Condition::", "SimulationOptions::",
-                                  "LoopDesign::", "Loading::", "ResponseRequest::"})
+  // Every other field or function a message of a Python call can name, by its keyword.
+  static constexpr std::pair<std::string_view, std::string_view> kKeywords[] = {
+      {"LogSpace(w_min)", "wmin"},
+      {"LogSpace(w_max)", "wmax"},
+      {"LogSpace(points)", "points"},
+      {"OutputSignalsAt: sensor_x", "sensor_x:"},
+      {"MakeStateSpace(input)", "input"},
+      {"MakeStateSpace(output)", "output"},
+      {"OutputSignalBlock(input)", "input"},
+      {"OutputSignalBlock(output)", "output"},
+      {"OutputSignalBlockAt(measure)", "output/measure"},
+      {"MakeLoopPlant(measure)", "output/measure"},
+      {"ReferenceStep(amplitude)", "reference"},
+      {"RegulatorResponsesOf(disturbance)", "disturbance"},
+      {"StepInput(start)", "start"},
+      {"ImpulseInput(start)", "start"},
+      {"DoubletInput(start)", "start"},
+      {"ImpulseInput(width)", "width"},
+      {"DoubletInput(width)", "width"},
+      {"IntegrationSpan::t_final", "duration"},
+      {"IntegrationSpan::rate", "rate"},
+      {"InputHistory::AddWind", "wind"},
+      {"SweepRequest::altitudes", "altitude"},
+      {"SweepRequest::speeds", "speed"},
+      {"SweepRequest::machs", "mach"},
+      {"SweepRequest::masses", "mass"},
+      {"SweepRequest::cgs", "cg"},
+  };
+  for (const auto& [field, keyword] : kKeywords) replace_all(field, keyword);
+  for (std::string_view prefix :
+       {"TrimRequest::", "Condition::", "SimulationOptions::", "LoopDesign::", "Loading::",
+        "ResponseRequest::", "IntegratorOptions::"})
     replace_all(prefix, "");
   return message;
 }
+
+namespace {
 
 // Runs a library call, its InputError's message in keywords (a CoupledFlightError stays one).
 template <typename F>
@@ -136,6 +166,10 @@ ModalAnalysis Analyse(const OperatingPoint& p, Axes axes) {
 
 StabilityDerivativeSet Derivatives(const OperatingPoint& p) {
   return InKeywords([&] { return DerivativesAt(*p.aircraft, p.point); });
+}
+
+std::vector<double> FrequencyGrid(double w_min, double w_max, int points) {
+  return InKeywords([&] { return LogSpace(w_min, w_max, points); });
 }
 
 Transfer TransferAt(const OperatingPoint& p, const std::string& input, const std::string& output,
