@@ -326,20 +326,17 @@ class Reader {
   void ReadPropulsion(Aircraft& ac) {
     const Element* p = root_->Child("propulsion");
     if (p == nullptr) return;
-    try {
-      jsbsim::PropulsionRead read = jsbsim::ReadPropulsion(*p, file_, options_.fuel);
-      for (const jsbsim::EngineSource& s : read.sources)
-        for (const std::string* f : {&s.engine_file, &s.thruster_file})
-          if (!f->empty() && std::find(ac.files_read.begin(), ac.files_read.end(), *f) ==
-                                 ac.files_read.end())
-            ac.files_read.push_back(*f);
-      tanks_ = std::move(read.tanks);
-      if (!read.propulsion.engines.empty())
-        propulsion_ = std::make_shared<jsbsim::Propulsion>(std::move(read.propulsion));
-    } catch (const InputError& e) {
-      warnings_.push_back(std::string(e.what()) +
-                          "; the aircraft is flown without its propulsion and fuel");
-    }
+    // An engine flightsim cannot fly is the reader's one-line error, never an aircraft flown
+    // without it (which would trim as a glider and call it level flight).
+    jsbsim::PropulsionRead read = jsbsim::ReadPropulsion(*p, file_, options_.fuel);
+    for (const jsbsim::EngineSource& s : read.sources)
+      for (const std::string* f : {&s.engine_file, &s.thruster_file})
+        if (!f->empty() &&
+            std::find(ac.files_read.begin(), ac.files_read.end(), *f) == ac.files_read.end())
+          ac.files_read.push_back(*f);
+    tanks_ = std::move(read.tanks);
+    if (!read.propulsion.engines.empty())
+      propulsion_ = std::make_shared<jsbsim::Propulsion>(std::move(read.propulsion));
   }
 
   void ReadMassBalance(Aircraft& ac) {

@@ -186,15 +186,17 @@ TEST(JsbsimAircraft, C172xTrims) {
   TrimRequest r;
   Condition c;
   c.altitude = 1524;
-  c.speed = 55.0;  // m/s true, about 100 KCAS at 5,000 ft
+  c.speed = 45.0;  // m/s true, about 85 KCAS at 5,000 ft (JSBSim's own trim: 50 to 90 KCAS)
   r.condition = c;
-  r.glide = !ac.propulsion.jsbsim;
+  ASSERT_TRUE(ac.propulsion.jsbsim);  // its piston engine and fixed-pitch propeller, flown level
   const OperatingPoint op = TrimAt(ac, r);
   ASSERT_TRUE(op.trim);
   // A light airplane's trim alpha at this speed: a few degrees.
   EXPECT_GT(op.trim->alpha, -0.05);
   EXPECT_LT(op.trim->alpha, 0.2);
   EXPECT_LT(op.trim->residual, 1e-6);
+  EXPECT_GT(op.trim->throttle, 0.0);
+  EXPECT_LT(op.trim->throttle, 1.0);
   // The offset CG rolls the airplane right (lift up, CG right of the lift): left-wing-down
   // aileron, positive in flightsim's sign (docs/model.md).
   EXPECT_GT(op.trim->aileron, 0.0);
