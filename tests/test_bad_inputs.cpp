@@ -107,7 +107,7 @@ std::vector<CliErrorCase> Cases() {
       {"cg-sweep " + Data("cessna172.yaml") + " --cg 0.5:0.1:0.1", 1,
        "--cg: needs FIRST <= LAST and a STEP > 0"},
       {"cg-sweep " + Data("cessna172.yaml") + " --cg nan:0.4:0.1", 1,
-       "--cg: first h must be in (-1, 2) (fraction of c), got nan"},
+       "--cg: expected FIRST:LAST:STEP (fractions of c, e.g. 0.15:0.45:0.01), got 'nan:0.4:0.1'"},
       // Responses and simulation: unknown inputs and columns, bad spans, unwritable CSV.
       {"step" + navion + " --input flaps --amplitude 1", 1,
        "--input: unknown control 'flaps' (elevator, aileron, rudder, throttle)"},
@@ -143,7 +143,7 @@ std::vector<CliErrorCase> Cases() {
       {"loop" + b747 + " --input elevator --output theta --pid -2,x", 1,
        "--pid: At least 3 required but received 2"},
       {"loop" + b747 + " --input elevator --output theta --pid -2,0,0 --actuator-lag -1", 1,
-       "--actuator-lag: must be >= 0 s (0: none), got -1"},
+       "--actuator-lag: must be 0 (none) or in [1e-06, 10000] s"},
       // The decoupled analyses refuse a coupled trim (bank, turn, sideslip).
       {"modes" + navion + " --bank 45", 1,
        "the decoupled longitudinal/lateral analysis needs symmetric wings-level flight "

@@ -102,7 +102,9 @@ TEST(SweepLoading, MassSweepIsTheTrimOfEachMass) {
     const OperatingPoint op = TrimAt(AircraftAtLoading(Cessna(), loading), at);
     EXPECT_EQ(points[i].trim->alpha, op.trim->alpha) << i;
     EXPECT_EQ(points[i].trim->x, op.trim->x) << i;
-    if (i > 0) EXPECT_GT(points[i].trim->alpha, points[i - 1].trim->alpha);  // heavier: more CL
+    if (i > 0) {
+      EXPECT_GT(points[i].trim->alpha, points[i - 1].trim->alpha);  // heavier: more CL
+    }
   }
 }
 

@@ -60,7 +60,7 @@ def test_an_nz_sensor_loop_moves_with_the_sensor_and_sensor_x_needs_nz_sensor(cr
     with pytest.raises(flightsim.InputError, match="^sensor_x: places the nz_sensor output"):
         cruise.loop("elevator", "nz", kp=-0.1, sensor_x=10.0)
     reference = flightsim.load(DATA / "b747-derivatives.yaml").reference()
-    with pytest.raises(flightsim.InputError, match="^OutputSignalBlockAt\\(measure\\): .* need the nonlinear model"):
+    with pytest.raises(flightsim.InputError, match="^output/measure: .* need the nonlinear model"):
         reference.loop("elevator", "nz", kp=-0.1)
 
 
@@ -103,7 +103,7 @@ def test_the_regulator_view_is_loop_json(cruise, keywords, flags):
 
 def test_a_gust_on_a_plant_without_one_is_an_input_error(cruise):
     # The plant of an output signal is the block of its C and D rows, without a gust input.
-    with pytest.raises(flightsim.InputError, match="^RegulatorResponsesOf\\(disturbance\\): the plant nz -> elevator has "
+    with pytest.raises(flightsim.InputError, match="^disturbance: the plant nz -> elevator has "
                                                    "no gust input"):
         cruise.loop("elevator", "nz", kp=-0.5, disturbance="gust")
     with pytest.raises(flightsim.InputError, match="^disturbance: must be"):
