@@ -359,7 +359,8 @@ TEST(CliResponse, BadInputIsStatus1WithAClearMessage) {
       {elevator + " --plot a.pdf", "must end in .svg"},
       {elevator + " --csv - --json", "choose one"},
       {"sim" + b747 + " --inputs " + bad_csv, bad_csv + ":3: elevator: 'x'"},
-      {"sim" + b747 + " --inputs /nonexistent.csv", "/nonexistent.csv: cannot read the inputs CSV file"},
+      {"sim" + b747 + " --inputs /nonexistent.csv",
+       "/nonexistent.csv: cannot read the inputs CSV file"},
       {"step " + Data("b747-derivatives.yaml") + " --input elevator --amplitude 1", "aerodynamics"},
   };
   for (const auto& c : cases) ExpectCliError(c.args, 1, c.message);

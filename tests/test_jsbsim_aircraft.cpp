@@ -19,30 +19,15 @@
 #include "flightsim/errors.hpp"
 #include "flightsim/jsbsim_aircraft.hpp"
 #include "flightsim/types.hpp"
+#include "jsbsim_root.hpp"
 
 namespace flightsim {
 namespace {
 
 namespace fs = std::filesystem;
 using testing::CliResult;
+using testing::JsbsimRoot;
 using testing::RunCli;
-
-// JSBSim's root (aircraft/, engine/): FLIGHTSIM_JSBSIM_ROOT, else the pinned package in the
-// source tree's .venv; empty when neither exists.
-std::string JsbsimRoot() {
-  if (const char* env = std::getenv("FLIGHTSIM_JSBSIM_ROOT"); env != nullptr && *env != '\0')
-    return fs::is_directory(fs::path(env) / "aircraft") ? env : "";
-  const fs::path lib = fs::path(FLIGHTSIM_DATA_DIR).parent_path() / ".venv" / "lib";
-  std::error_code ec;
-  if (!fs::is_directory(lib, ec)) return "";
-  for (const auto& d : fs::directory_iterator(lib, ec)) {
-    const fs::path root = d.path() / "site-packages" / "jsbsim";
-    if (d.path().filename().string().rfind("python3", 0) == 0 &&
-        fs::is_directory(root / "aircraft"))
-      return root.string();
-  }
-  return "";
-}
 
 #define REQUIRE_JSBSIM(root)                                                                    \
   const std::string root = JsbsimRoot();                                                        \

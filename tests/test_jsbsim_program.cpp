@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "../src/jsbsim_program.hpp"
+#include "jsbsim_root.hpp"
 
 namespace flightsim {
 namespace {
@@ -586,8 +587,11 @@ TEST(JsbsimProgram, BadInputs) {
   }
 }
 
-// The fleet, when FLIGHTSIM_JSBSIM_ROOT names JSBSim's root (jsbsim.get_default_root_dir()).
-const char* FleetRoot() { return std::getenv("FLIGHTSIM_JSBSIM_ROOT"); }
+// The fleet: JSBSim's root from jsbsim_root.hpp (FLIGHTSIM_JSBSIM_ROOT or the .venv's package).
+const std::string& FleetRoot() {
+  static const std::string root = flightsim::testing::JsbsimRoot();
+  return root;
+}
 
 std::string ReadText(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -629,7 +633,7 @@ AeroProgram CompileAerodynamics(const xml::Element& aero, const std::string& fil
 // Every inline <aerodynamics> of the fleet compiles (60 files in JSBSim 1.3.3; the one JSBSim
 // itself refuses is refused for the same reason).
 TEST(JsbsimProgramFleet, EveryAerodynamicsCompiles) {
-  if (FleetRoot() == nullptr) GTEST_SKIP() << "FLIGHTSIM_JSBSIM_ROOT not set";
+  if (FleetRoot().empty()) GTEST_SKIP() << "no JSBSim root: FLIGHTSIM_JSBSIM_ROOT or .venv";
   int models = 0, compiled = 0, functions = 0;
   for (const auto& dir :
        std::filesystem::directory_iterator(std::filesystem::path(FleetRoot()) / "aircraft")) {
@@ -673,7 +677,7 @@ TEST(JsbsimProgramFleet, EveryAerodynamicsCompiles) {
 // equivalent formula (a few ulps).
 TEST(JsbsimProgramFleet, FunctionValuesEqualJsbsims) {
   const char* values = std::getenv("FLIGHTSIM_JSBSIM_VALUES");
-  if (FleetRoot() == nullptr || values == nullptr)
+  if (FleetRoot().empty() || values == nullptr)
     GTEST_SKIP() << "FLIGHTSIM_JSBSIM_ROOT or FLIGHTSIM_JSBSIM_VALUES not set";
   int aircraft = 0, compared = 0;
   double worst = 0.0;
@@ -774,7 +778,7 @@ bool IsSurfacePosition(const std::string& p) {
 // components that compute it compile at steady state: printed per aircraft, with what they
 // read in turn.
 TEST(JsbsimProgramFleet, FcsOutputsTheAerodynamicsReads) {
-  if (FleetRoot() == nullptr) GTEST_SKIP() << "FLIGHTSIM_JSBSIM_ROOT not set";
+  if (FleetRoot().empty()) GTEST_SKIP() << "no JSBSim root: FLIGHTSIM_JSBSIM_ROOT or .venv";
   int aircraft = 0, compiled = 0;
   for (const auto& dir :
        std::filesystem::directory_iterator(std::filesystem::path(FleetRoot()) / "aircraft")) {

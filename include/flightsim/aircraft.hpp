@@ -209,7 +209,8 @@ struct Aircraft {
   std::vector<std::string> daveml_files;
   // Every file read to build the aircraft, as opened (paths from the working directory): the
   // aircraft file (LoadAircraft; not ParseAircraft's text), then each model it names (DAVE-ML
-  // models; a JSBSim aircraft's XML, its engines' and thrusters' files), in the order read. The inputs an output must never replace.
+  // models; a JSBSim aircraft's XML, its engines' and thrusters' files), in the order read. The
+  // inputs an output must never replace.
   std::vector<std::string> files_read;
 };
 

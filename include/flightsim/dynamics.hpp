@@ -6,8 +6,8 @@
 
 #include "flightsim/aerodynamics.hpp"
 #include "flightsim/air_data.hpp"
-#include "flightsim/atmosphere.hpp"
 #include "flightsim/aircraft.hpp"
+#include "flightsim/atmosphere.hpp"
 #include "flightsim/daveml_aircraft.hpp"
 #include "flightsim/environment.hpp"
 #include "flightsim/jsbsim_aircraft.hpp"
