@@ -279,7 +279,9 @@ def render(rows, fleet, meta):
                 notes.append((name, f"flightsim trim: {msg}"))
         md = r.get("modes", {})
         if md.get("ok"):
-            mdt = f"{len(md['modes'])} at {md['kcas']:g} KCAS (Level {md['worst_level']})"
+            level = (f"Level {md['worst_level']}" if md["worst_level"] is not None
+                     else "no Level: a JSBSim file names no MIL-F-8785C class")
+            mdt = f"{len(md['modes'])} at {md['kcas']:g} KCAS ({level})"
         else:
             mdt = "not run"
             notes.append((name, f"flightsim modes: {md.get('message', '')}"))
