@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "fixtures.hpp"
+#include "flightsim/analysis.hpp"
 #include "flightsim/linearize.hpp"
 #include "flightsim/loop.hpp"
 #include "flightsim/trim.hpp"
@@ -26,6 +27,16 @@ inline TrimmedLoop B747CruiseLoop(
   const Aircraft& aircraft = BundledAircraft("b747-cruise.yaml");
   const TrimResult trim = Trim(aircraft, {});
   return {aircraft, trim, AnalyzeLoop(plant(Linearize(aircraft, trim, Axes::kBody), trim), design)};
+}
+
+// data/b747-cruise.yaml's linear model in body axes at its trim, through the facade (the loops'
+// and the loop specs' plant), computed once per test program.
+inline const LinearizedAircraft& B747CruiseBodyModel() {
+  static const LinearizedAircraft model = [] {
+    const Aircraft& ac = BundledAircraft("b747-cruise.yaml");
+    return LinearModelAt(ac, TrimAt(ac, {}), Axes::kBody, AxesRule::kModelsOwn);
+  }();
+  return model;
 }
 
 }  // namespace flightsim::testing

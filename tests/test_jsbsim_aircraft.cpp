@@ -13,6 +13,7 @@
 
 #include "cli_runner.hpp"
 #include "flightsim/aircraft_file.hpp"
+#include "flightsim/airspeed.hpp"
 #include "flightsim/analysis.hpp"
 #include "flightsim/atmosphere.hpp"
 #include "flightsim/dynamics.hpp"
@@ -162,26 +163,29 @@ TEST(JsbsimAircraft, C172xAlphadotSlopeIsCLadot) {
   EXPECT_NEAR(c.CL_alphadot_hat, 1.7, 1e-12);
 }
 
-// The c172x trimmed at 5,000 ft and 100 KCAS (gliding while its piston engine is not flown):
-// its PesticideBomb point mass (80 lb at y = 144 in) puts the CG 4.6 in right of the centre
-// line, so the trim holds aileron against the roll of the offset lift.
-TEST(JsbsimAircraft, C172xTrims) {
+// The c172x trimmed level at 5,000 ft and 90 KCAS with its piston engine and fixed-pitch
+// propeller, against JSBSim 1.3.3's own FGTrim at the same point (docs/jsbsim-fleet.md, "Trims
+// side by side": alpha 1.385 deg, elevator 4.428 deg, throttle 0.7385). The issue's bar for
+// alpha is 0.05 deg (measured: 0.008); the elevator and throttle within 0.05 deg and 0.01
+// (measured 0.018 deg and 0.002), the gravity models' difference (JSBSim's WGS-84 J2 at the
+// equator, flightsim's standard g: 0.3 % of the weight) moving them by about that much. Its
+// PesticideBomb point mass (80 lb at y = 144 in) puts the CG 4.6 in right of the centre line,
+// so the trim holds aileron against the roll of the offset lift.
+TEST(JsbsimAircraft, C172xTrimsAsJsbsimDoes) {
   REQUIRE_JSBSIM(root);
   const Aircraft ac = LoadAircraft(AircraftFile(root, "c172x")).aircraft;
+  ASSERT_TRUE(ac.propulsion.jsbsim);
   TrimRequest r;
   Condition c;
   c.altitude = 1524;
-  c.speed = 45.0;  // m/s true, about 85 KCAS at 5,000 ft (JSBSim's own trim: 50 to 90 KCAS)
+  c.speed = TrueAirspeedFromCalibrated(90 * 1852.0 / 3600.0, Isa(1524.0));
   r.condition = c;
-  ASSERT_TRUE(ac.propulsion.jsbsim);  // its piston engine and fixed-pitch propeller, flown level
   const OperatingPoint op = TrimAt(ac, r);
   ASSERT_TRUE(op.trim);
-  // A light airplane's trim alpha at this speed: a few degrees.
-  EXPECT_GT(op.trim->alpha, -0.05);
-  EXPECT_LT(op.trim->alpha, 0.2);
+  EXPECT_NEAR(op.trim->alpha / kDegToRad, 1.385, 0.05);
+  EXPECT_NEAR(op.trim->elevator / kDegToRad, 4.428, 0.05);
+  EXPECT_NEAR(op.trim->throttle, 0.7385, 0.01);
   EXPECT_LT(op.trim->residual, 1e-6);
-  EXPECT_GT(op.trim->throttle, 0.0);
-  EXPECT_LT(op.trim->throttle, 1.0);
   // The offset CG rolls the airplane right (lift up, CG right of the lift): left-wing-down
   // aileron, positive in flightsim's sign (docs/model.md).
   EXPECT_GT(op.trim->aileron, 0.0);

@@ -18,19 +18,12 @@
 #include "flightsim/loop.hpp"
 #include "flightsim/loop_spec.hpp"
 #include "flightsim/transfer.hpp"
+#include "loop_fixtures.hpp"
 
 namespace flightsim::testing {
 namespace {
 
 using Complex = std::complex<double>;
-
-const LinearizedAircraft& Model747() {
-  static const LinearizedAircraft model = [] {
-    const Aircraft ac = LoadAircraft(DataFile("b747-cruise.yaml")).aircraft;
-    return LinearModelAt(ac, TrimAt(ac, {}), Axes::kBody, AxesRule::kModelsOwn);
-  }();
-  return model;
-}
 
 // docs/cli/loop.md's yaw damper: r -> rudder, kp -2, a 3 s washout, a 0.1 s actuator.
 LoopDesign YawDamper(double sensor_lag) {
@@ -44,7 +37,7 @@ LoopDesign YawDamper(double sensor_lag) {
 
 std::string InputErrorOf(const LoopDesign& d) {
   try {
-    AnalyzeLoop(MakeLoopPlant(Model747(), "rudder", {{"r", 1.0}}), d);
+    AnalyzeLoop(MakeLoopPlant(B747CruiseBodyModel(), "rudder", {{"r", 1.0}}), d);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -101,10 +94,10 @@ TEST(LoopEdges, ASpecsTimeConstantsHaveTheSameRange) {
   spec.outputs = {"r"};
   spec.feedback = {{"r", {{"r", 1.0}}, 0.02, 2.0}};
   spec.controller = {{"rudder", "r", -1.5, 0, 0, 0.01}};
-  EXPECT_NO_THROW(AnalyzeLoopSpec(Model747(), spec));
+  EXPECT_NO_THROW(AnalyzeLoopSpec(B747CruiseBodyModel(), spec));
   auto message = [&](const LoopSpec& s) {
     try {
-      AnalyzeLoopSpec(Model747(), s);
+      AnalyzeLoopSpec(B747CruiseBodyModel(), s);
     } catch (const InputError& e) {
       return std::string(e.what());
     }
@@ -136,7 +129,7 @@ TEST(LoopEdges, ASpecsTimeConstantsHaveTheSameRange) {
 // the actuator at -8.85, 9.8e-7 for the roll pair at 0.94 rad/s), the margins to 1e-4 (the lag's
 // phase at 1.5 rad/s is 8.6e-5 deg).
 TEST(LoopEdges, AtTheFloorTheLagLeavesTheAircraftsPoles) {
-  const LoopPlant plant = MakeLoopPlant(Model747(), "rudder", {{"r", 1.0}});
+  const LoopPlant plant = MakeLoopPlant(B747CruiseBodyModel(), "rudder", {{"r", 1.0}});
   const LoopAnalysis none = AnalyzeLoop(plant, YawDamper(0));
   const LoopAnalysis floor = AnalyzeLoop(plant, YawDamper(kMinTimeConstant));
   ASSERT_TRUE(none.stable);

@@ -15,19 +15,12 @@
 #include "flightsim/errors.hpp"
 #include "flightsim/loop_spec.hpp"
 #include "linear_systems.hpp"
+#include "loop_fixtures.hpp"
 
 namespace flightsim::testing {
 namespace {
 
 using Complex = std::complex<double>;
-
-const LinearizedAircraft& Model747() {
-  static const LinearizedAircraft model = [] {
-    const Aircraft ac = LoadAircraft(DataFile("b747-cruise.yaml")).aircraft;
-    return LinearModelAt(ac, TrimAt(ac, {}), Axes::kBody, AxesRule::kModelsOwn);
-  }();
-  return model;
-}
 
 std::vector<Complex> Eig(const Eigen::MatrixXd& M) {
   Eigen::EigenSolver<Eigen::MatrixXd> es(M, false);
@@ -96,10 +89,11 @@ TEST(LoopSpec, OneChannelEqualsTheSisoLoop) {
   s.feedback = {{"theta", {{"theta", 1.0}}, 0.05}};
   s.controller = {Element("elevator", "theta", -2.0, -0.5, -0.3)};
   s.step = {0.0};
-  const SpecAnalysis spec = AnalyzeLoopSpec(Model747(), s);
+  const SpecAnalysis spec = AnalyzeLoopSpec(B747CruiseBodyModel(), s);
   LoopDesign d;
   d.kp = -2.0, d.ki = -0.5, d.kd = -0.3, d.sensor_lag = 0.05;
-  const LoopAnalysis siso = AnalyzeLoop(MakeLoopPlant(Model747(), "elevator", {{"theta", 1.0}}), d);
+  const LoopAnalysis siso =
+      AnalyzeLoop(MakeLoopPlant(B747CruiseBodyModel(), "elevator", {{"theta", 1.0}}), d);
   ExpectSameRoots(Poles(spec), siso.closed_loop_poles, kSameLoop);
   EXPECT_EQ(spec.stable, siso.stable);
   ASSERT_EQ(spec.loops.size(), 2u);  // at z theta and at c elevator: the same SISO loop
@@ -114,10 +108,11 @@ TEST(LoopSpec, OneChannelYawDamperWithWashoutEqualsTheSisoLoop) {
   s.feedback = {{"r", {{"r", 1.0}}, 0.1, 2.0}};
   s.controller = {Element("rudder", "r", 1.5)};
   s.step = {0.0};
-  const SpecAnalysis spec = AnalyzeLoopSpec(Model747(), s);
+  const SpecAnalysis spec = AnalyzeLoopSpec(B747CruiseBodyModel(), s);
   LoopDesign d;
   d.kp = 1.5, d.sensor_lag = 0.1, d.washout = 2.0;
-  const LoopAnalysis siso = AnalyzeLoop(MakeLoopPlant(Model747(), "rudder", {{"r", 1.0}}), d);
+  const LoopAnalysis siso =
+      AnalyzeLoop(MakeLoopPlant(B747CruiseBodyModel(), "rudder", {{"r", 1.0}}), d);
   ExpectSameRoots(Poles(spec), siso.closed_loop_poles, kSameLoop);
   for (const SpecLoopMargins& l : spec.loops) ExpectSameMargins(l.margins, siso.margins, kSameLoop);
 }
@@ -125,7 +120,7 @@ TEST(LoopSpec, OneChannelYawDamperWithWashoutEqualsTheSisoLoop) {
 TEST(LoopSpec, ClosedLoopPolesAreTheEigenvaluesOfABJHD) {
   // Proportional elements, no lags, state outputs (E = 0): c = -J H D x, so the closed loop is
   // A - B J H D with D the rows of the measured states, built here from the model's blocks.
-  const LinearizedAircraft& m = Model747();
+  const LinearizedAircraft& m = B747CruiseBodyModel();
   {
     const Eigen::Matrix4d A = m.longitudinal.A;
     const Eigen::Vector4d B = m.longitudinal.B.col(0);
@@ -145,7 +140,7 @@ TEST(LoopSpec, ClosedLoopPolesAreTheEigenvaluesOfABJHD) {
 TEST(LoopSpec, ReturnDifferenceIsTheRatioOfCharacteristicPolynomials) {
   // det(I + F H) = det(sI - A_cl) / det(sI - A_ol) (E = 0): at points off every root, from the
   // eigenvalues of both. Rounding of 8-state products at |s| ~ 1: 1e-9 relative.
-  const LinearizedAircraft& m = Model747();
+  const LinearizedAircraft& m = B747CruiseBodyModel();
   const LoopSpec s = PitchSpec(-1.5, -2.0, -0.4);
   const SpecAnalysis a = AnalyzeLoopSpec(m, s);
   std::vector<Complex> open = Eig(a.plant.A);
@@ -160,7 +155,7 @@ TEST(LoopSpec, ReturnDifferenceIsTheRatioOfCharacteristicPolynomials) {
 }
 
 TEST(LoopSpec, GeneralizedNyquistCountsTheUnstablePoles) {
-  const LinearizedAircraft& m = Model747();
+  const LinearizedAircraft& m = B747CruiseBodyModel();
   // Stable designs and two with the wrong sign (positive aileron per rad of bank error, positive
   // elevator per rad of pitch error): Z from det(I + F H) is the count of unstable poles.
   for (const LoopSpec& s : {PitchSpec(-1.5, -2.0, -0.4), LateralSpec(-1.2, 0.8),
@@ -178,7 +173,7 @@ TEST(LoopSpec, GeneralizedNyquistCountsTheUnstablePoles) {
 TEST(LoopSpec, MarginsAtOnePointWithTheOtherLoopFoldedIntoThePlant) {
   // Broken at z theta with the q damper closed: the SISO loop on the plant A - B kq' C_q
   // (c = kq (0 - q)), the theta PI element as the SISO design.
-  const LinearizedAircraft& m = Model747();
+  const LinearizedAircraft& m = B747CruiseBodyModel();
   const double kq = -1.5, kth = -2.0, ki = -0.4;
   const SpecAnalysis a = AnalyzeLoopSpec(m, PitchSpec(kq, kth, ki));
   StateSpace inner;
@@ -208,12 +203,12 @@ TEST(LoopSpec, MarginsAtOnePointWithTheOtherLoopFoldedIntoThePlant) {
 TEST(LoopSpec, PolesAreNamedAsModes) {
   // A light pitch damper and roll hold keep the open-loop modes recognisable: each named
   // mode of modes.hpp appears among the closed-loop names.
-  const SpecAnalysis a = AnalyzeLoopSpec(Model747(), PitchSpec(-0.05, -0.02, 0.0));
+  const SpecAnalysis a = AnalyzeLoopSpec(B747CruiseBodyModel(), PitchSpec(-0.05, -0.02, 0.0));
   std::vector<std::string> names;
   for (const NamedPole& p : a.poles) names.push_back(p.name);
   for (const char* mode : {"short_period", "phugoid"})
     EXPECT_EQ(std::count(names.begin(), names.end(), mode), 2) << mode;
-  const SpecAnalysis l = AnalyzeLoopSpec(Model747(), LateralSpec(-0.05, 0.02));
+  const SpecAnalysis l = AnalyzeLoopSpec(B747CruiseBodyModel(), LateralSpec(-0.05, 0.02));
   names.clear();
   for (const NamedPole& p : l.poles) names.push_back(p.name);
   EXPECT_EQ(std::count(names.begin(), names.end(), "dutch_roll"), 2);
@@ -246,8 +241,8 @@ double SpeedToIncidence(const SpecAnalysis& a, Complex pole) {
 // pairs are mostly incidence (|u| / |w| < 1): named by the eigenvector's largest modal share,
 // both read short_period, which is why the names follow the branches.
 TEST(LoopSpec, PitchExampleNamesThePhugoidAndTheShortPeriod) {
-  const SpecAnalysis a =
-      AnalyzeLoopSpec(Model747(), LoadLoopSpec(DataFile("loops/b747-pitch-attitude.yaml")));
+  const SpecAnalysis a = AnalyzeLoopSpec(B747CruiseBodyModel(),
+                                         LoadLoopSpec(DataFile("loops/b747-pitch-attitude.yaml")));
   std::vector<const NamedPole*> pairs;
   for (const NamedPole& p : a.poles)
     if (p.pole.imag() > 0.0) pairs.push_back(&p);
@@ -271,8 +266,8 @@ TEST(LoopSpec, PitchExampleNamesThePhugoidAndTheShortPeriod) {
 // integral, the fast pair (-0.74 +- 0.13i) the roll subsidence merged with the washout, and
 // the Dutch roll keeps its name (named by shares, the integral and a second dutch_roll).
 TEST(LoopSpec, YawDamperRollHoldExampleNamesTheModes) {
-  const SpecAnalysis a =
-      AnalyzeLoopSpec(Model747(), LoadLoopSpec(DataFile("loops/b747-yaw-damper-roll-hold.yaml")));
+  const SpecAnalysis a = AnalyzeLoopSpec(
+      B747CruiseBodyModel(), LoadLoopSpec(DataFile("loops/b747-yaw-damper-roll-hold.yaml")));
   EXPECT_EQ(PairNames(a), (std::vector<std::string>{"spiral", "dutch_roll", "roll"}));
   std::vector<std::string> all;
   for (const NamedPole& p : a.poles) all.push_back(p.name);
@@ -289,7 +284,7 @@ TEST(LoopSpec, AnAlgebraicLoopOnTheWayFallsBackToTheEigenvectors) {
   LoopSpec spec = PitchSpec(-0.5, 0.0, 0.0);
   spec.feedback.pop_back(), spec.controller.pop_back(), spec.step.pop_back();
   spec.outputs = {"q"};
-  SpecPlant plant = MakeSpecPlant(Model747(), spec);
+  SpecPlant plant = MakeSpecPlant(B747CruiseBodyModel(), spec);
   // The element sees -z (e = r - z): I - k E J H = 1 - k E (-kp) = 1 - 2 k with E = 4.
   plant.E(0, 0) = 4.0;
   const SpecClosedLoop loop = MakeSpecClosedLoop(plant, spec);
@@ -297,7 +292,7 @@ TEST(LoopSpec, AnAlgebraicLoopOnTheWayFallsBackToTheEigenvectors) {
   half.B *= 0.5, half.E *= 0.5;
   EXPECT_THROW(MakeSpecClosedLoop(half, spec), InputError);
   std::vector<NamedPole> named;
-  ASSERT_NO_THROW(named = NamePoles(Model747(), plant, spec, loop));
+  ASSERT_NO_THROW(named = NamePoles(B747CruiseBodyModel(), plant, spec, loop));
   std::vector<Complex> poles;
   for (const NamedPole& p : named) {
     poles.push_back(p.pole);
@@ -374,7 +369,7 @@ TEST(LoopSpecFile, BadInputIsOneLineNamingFileLineAndKey) {
   s.controls.push_back("rudder");
   s.controller.push_back(Element("rudder", "q", 1.0));
   try {
-    MakeSpecPlant(Model747(), s);
+    MakeSpecPlant(B747CruiseBodyModel(), s);
     ADD_FAILURE();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("LoopSpec::controls: 'rudder' moves the lateral block"),

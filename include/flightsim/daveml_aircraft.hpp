@@ -73,12 +73,7 @@ struct BoundModel {
 
 // The slots and scratch of one evaluation, on the caller's stack (no allocation).
 template <typename T>
-struct InlineWorkspace {
-  std::array<T, kMaxModelSlots> slots;
-  std::array<T, kMaxModelStack> stack;
-  std::array<T, kMaxModelLookups> fracs;
-  std::array<int, kMaxModelLookups> cells;
-};
+using InlineWorkspace = daveml::FixedWorkspace<T, kMaxModelSlots, kMaxModelStack, kMaxModelLookups>;
 
 // Sets the slots from `initial` and the bound inputs from q, and runs the program.
 template <typename T>

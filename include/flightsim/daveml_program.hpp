@@ -179,6 +179,17 @@ struct Workspace {
   std::vector<int> cells;
 };
 
+// The slots and scratch of one evaluation on the caller's stack (no allocation), for a program
+// of at most Slots variables, Stack values at once and Lookups look-ups: whoever loads a model
+// to run in one checks once that it fits.
+template <typename T, int Slots, int Stack, int Lookups>
+struct FixedWorkspace {
+  std::array<T, Slots> slots;
+  std::array<T, Stack> stack;
+  std::array<T, Lookups> fracs;
+  std::array<int, Lookups> cells;
+};
+
 // fmod(x, y) on T (Ceres' Jet has none): the value std::fmod's, the derivative that of
 // x - n y with n the integer quotient held.
 template <typename T>

@@ -113,12 +113,8 @@ inline constexpr int kMaxJsbsimStack = 64;
 inline constexpr int kMaxJsbsimLookups = 256;
 
 template <typename T>
-struct JsbsimWorkspace {
-  std::array<T, kMaxJsbsimSlots> slots;
-  std::array<T, kMaxJsbsimStack> stack;
-  std::array<T, kMaxJsbsimLookups> fracs;
-  std::array<int, kMaxJsbsimLookups> cells;
-};
+using JsbsimWorkspace =
+    daveml::FixedWorkspace<T, kMaxJsbsimSlots, kMaxJsbsimStack, kMaxJsbsimLookups>;
 
 struct JsbsimInputBinding {
   int slot = 0;
@@ -263,13 +259,12 @@ JsbsimLoads<T> RunJsbsimProgram(const JsbsimAerodynamics& a, const JsbsimQuantit
   for (const JsbsimInputBinding& b : a.inputs) s[b.slot] = q[static_cast<int>(b.quantity)];
   daveml::EvaluateProgram(*a.model, s, w.stack.data(), w.fracs.data(), w.cells.data());
   const T ca = cos(alpha), sa = sin(alpha), cb = cos(beta), sb = sin(beta);
-  // FGAuxiliary's mTw2b (wind to body, with beta) and FGAerodynamics' Ts2b (stability to body).
-  const auto wind_to_body = [&](const Vector3<T>& v) {
-    return Vector3<T>(ca * cb * v.x() - ca * sb * v.y() - sa * v.z(), sb * v.x() + cb * v.y(),
-                      sa * cb * v.x() - sa * sb * v.y() + ca * v.z());
-  };
-  const auto stability_to_body = [&](const Vector3<T>& v) {
-    return Vector3<T>(ca * v.x() - sa * v.z(), v.y(), sa * v.x() + ca * v.z());
+  // FGAuxiliary's mTw2b (wind to body, with beta); FGAerodynamics' Ts2b (stability to body) is
+  // the same rotation at beta = 0.
+  const auto wind_to_body = [&](const Vector3<T>& v, const T& cos_beta, const T& sin_beta) {
+    return Vector3<T>(ca * cos_beta * v.x() - ca * sin_beta * v.y() - sa * v.z(),
+                      sin_beta * v.x() + cos_beta * v.y(),
+                      sa * cos_beta * v.x() - sa * sin_beta * v.y() + ca * v.z());
   };
   const auto to_body = [&](JsbsimAxes axes, Vector3<T> v, bool force) {
     switch (axes) {
@@ -279,10 +274,10 @@ JsbsimLoads<T> RunJsbsimProgram(const JsbsimAerodynamics& a, const JsbsimQuantit
         return Vector3<T>(-v.x(), v.y(), -v.z());
       case JsbsimAxes::kWind:
         if (force) v = Vector3<T>(-v.x(), v.y(), -v.z());  // drag and lift positive aft, up
-        return wind_to_body(v);
+        return wind_to_body(v, cb, sb);
       case JsbsimAxes::kStability:
         if (force) v = Vector3<T>(-v.x(), v.y(), -v.z());
-        return stability_to_body(v);
+        return wind_to_body(v, T(1.0), T(0.0));
     }
     return v;
   };
