@@ -120,8 +120,10 @@ void DrawBode(const LinearCase& lc, const StateSpace& block, const BodeData& bod
                   {{"arg G(iω)", bode.frequency, bode.phase_deg}}};
   phase.y_tic = PhaseTicStep(bode.phase_deg);
   MarkBodeMargins(bode, margins, magnitude, phase);
-  Plot plot{lc.c.aircraft.name + ": Bode, " + BlockText(block), {magnitude, phase}, 1};
-  plot.condition = PlotConditionText(lc.condition.altitude, lc.condition.speed, lc.condition.mach);
+  const Plot plot{lc.c.aircraft.name + ": Bode, " + BlockText(block),
+                  {magnitude, phase},
+                  1,
+                  PlotConditionText(lc.condition.altitude, lc.condition.speed, lc.condition.mach)};
   DrawPlot(plot, path);
 }
 

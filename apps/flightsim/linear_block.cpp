@@ -55,7 +55,7 @@ StateSpace BlockOf(const Case& c, const OperatingPoint& op, const LinearizedAirc
 
 LinearCase LoadLinearCase(const CommonOptions& common, const TrimOptions& trim,
                           const BlockOptions& block) {
-  LinearCase lc{LoadCase(common, trim), {}, {}, {}};
+  LinearCase lc{LoadCase(common, trim), {}, {}, {}, {}};
   const OperatingPoint op = OperatingPointOf(lc.c, trim);
   lc.model = LinearModelAt(lc.c.aircraft, op, Axes::kStability);
   lc.reference_text = ConditionText(op.condition);

@@ -103,7 +103,7 @@ class SweepOutputs {
       locus.labels.push_back({series_ends_[i].second, s.x.back(), s.y.back(), false, s.color});
     }
     FrameComplexPlane(locus, points, {});
-    DrawPlot(Plot{name + ": modes across the sweep", {locus}, 1}, path);
+    DrawPlot(Plot{name + ": modes across the sweep", {locus}, 1, ""}, path);
   }
 
  private:

@@ -147,8 +147,10 @@ void DrawPoleZeroMap(const LinearCase& lc, const TransferFunction& tf, const std
   FrameComplexPlane(panel, tf.poles, tf.zeros);
   PinFarPoints(panel, zeros, "zero");
   if (!zeros.x.empty()) panel.series.push_back(zeros);
-  Plot plot{lc.c.aircraft.name + ": " + BlockText(BlockInTableUnits(lc.block)), {panel}, 1};
-  plot.condition = PlotConditionText(lc.condition.altitude, lc.condition.speed, lc.condition.mach);
+  const Plot plot{lc.c.aircraft.name + ": " + BlockText(BlockInTableUnits(lc.block)),
+                  {panel},
+                  1,
+                  PlotConditionText(lc.condition.altitude, lc.condition.speed, lc.condition.mach)};
   DrawPlot(plot, path);
 }
 
