@@ -1,9 +1,11 @@
-// Speed of the foundation: state derivative in double, one trim solve, the whole trim process.
+// Speed of the foundation: state derivative in double, one trim solve, sweep points with and
+// without trim, the whole trim process.
 #include <benchmark/benchmark.h>
 
 #include <string>
 
 #include "flightsim/aircraft_file.hpp"
+#include "flightsim/analysis.hpp"
 #include "flightsim/dynamics.hpp"
 #include "flightsim/trim.hpp"
 #include "process.hpp"
@@ -42,6 +44,31 @@ void BM_TrimTurn(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(flightsim::Trim(ac, req));
 }
 BENCHMARK(BM_TrimTurn)->Unit(benchmark::kMicrosecond);
+
+// Sweep points the limits make impossible against points they allow (#22: at most twice as
+// long): the Navion on one thread, 100 points at 46 to 64 m/s and 19 to 20 km (each elevator
+// past its limit, the message saying by how much) or 0 to 1 km (trim, modes and Levels).
+void SweepNavionAt(benchmark::State& state, double lowest_altitude) {
+  static const flightsim::Aircraft ac =
+      flightsim::LoadAircraft(std::string(FLIGHTSIM_DATA_DIR) + "/navion.yaml").aircraft;
+  flightsim::SweepRequest request;
+  for (int i = 0; i < 10; ++i) {
+    request.altitudes.push_back(lowest_altitude + 100.0 * i);
+    request.speeds.push_back(46.0 + 2.0 * i);
+  }
+  request.threads = 1;
+  int failed = 0;
+  for (auto _ : state) {
+    failed = 0;
+    flightsim::Sweep(ac, request,
+                     [&](const flightsim::SweepPoint& p) { failed += !p.error.empty(); });
+  }
+  state.counters["failed"] = failed;
+}
+void BM_SweepNavionTrimmed(benchmark::State& state) { SweepNavionAt(state, 0.0); }
+BENCHMARK(BM_SweepNavionTrimmed)->Unit(benchmark::kMillisecond);
+void BM_SweepNavionPastLimit(benchmark::State& state) { SweepNavionAt(state, 19000.0); }
+BENCHMARK(BM_SweepNavionPastLimit)->Unit(benchmark::kMillisecond);
 
 // The whole `flightsim trim` process: start-up, YAML, trim, output.
 void BM_TrimProcess(benchmark::State& state) {

@@ -23,6 +23,8 @@ if(FLIGHTSIM_STATIC_DEPS)
                   OUTPUT_VARIABLE _gfortran OUTPUT_STRIP_TRAILING_WHITESPACE)
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libquadmath.a
                   OUTPUT_VARIABLE _quadmath OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libgcc_eh.a
+                  OUTPUT_VARIABLE FLIGHTSIM_GCC_EH OUTPUT_STRIP_TRAILING_WHITESPACE)
   # In link order: each archive before the ones it needs.
   set(_archives
       libceres.a libglog.a libgflags.a libspqr.a libcholmod.a libccolamd.a libcamd.a
@@ -37,7 +39,7 @@ if(FLIGHTSIM_STATIC_DEPS)
       list(APPEND _missing ${_archive})
     endif()
   endforeach()
-  foreach(_archive IN ITEMS "${_gfortran}" "${_quadmath}")
+  foreach(_archive IN ITEMS "${_gfortran}" "${_quadmath}" "${FLIGHTSIM_GCC_EH}")
     if(IS_ABSOLUTE "${_archive}" AND EXISTS "${_archive}")
       list(APPEND FLIGHTSIM_STATIC_ARCHIVES "${_archive}")
     else()
@@ -59,12 +61,17 @@ if(FLIGHTSIM_STATIC_DEPS)
 endif()
 
 # flightsim_link_static_dependencies(<executable>): the archives above right after the
-# executable's own libraries, libstdc++ and libgcc static.
+# executable's own libraries, libstdc++ and libgcc static. C++ exceptions are unwound by GCC's
+# own unwinder (libgcc_eh.a, the last of the archives, made to define _Unwind_RaiseException
+# before libunwind.so is seen): libunwind.so, which glog needs for its stack traces, exports the
+# same _Unwind_* entry points, and with it every throw blocked signals frame by frame and took a
+# lock the threads of a sweep shared (a point without trim cost 6 times a trimmed one).
 function(flightsim_link_static_dependencies target)
   if(NOT FLIGHTSIM_STATIC_DEPS_FOUND)
     return()
   endif()
   target_link_libraries(${target} PRIVATE ${FLIGHTSIM_STATIC_ARCHIVES} ${FLIGHTSIM_METIS_LIBRARY}
                                           ${FLIGHTSIM_UNWIND_LIBRARY} gomp)
-  target_link_options(${target} PRIVATE -static-libstdc++ -static-libgcc LINKER:--as-needed)
+  target_link_options(${target} PRIVATE -static-libstdc++ -static-libgcc LINKER:--as-needed
+                      LINKER:--undefined=_Unwind_RaiseException)
 endfunction()

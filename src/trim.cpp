@@ -195,6 +195,34 @@ struct Solve {
   ceres::TerminationType termination;
 };
 
+// Stops a bounded solve that creeps to a minimum of positive cost on a limit, where no trim is
+// (#22: a point without trim at most a few times a trimmed one). Such a descent is linear: each
+// successful step's decrease d_k is about q d_(k-1) with q < 1, so the cost still to go is at
+// most d_k q / (1 - q). It stops when three steps in a row shrink so (q < 0.9) and the cost less
+// all that is still more than half the cost and above kStalledCost (|r| ~ 1e-4, 1e6 times a
+// trim's): a descent to zero (a trim) never passes, its floor so estimated is about 0.
+class StallOnALimit : public ceres::IterationCallback {
+ public:
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& it) override {
+    if (it.iteration == 0 || !it.step_is_successful) return ceres::SOLVER_CONTINUE;
+    const double d = it.cost_change, q = d / last_decrease_;
+    last_decrease_ = d;
+    shrinking_ = d > 0 && q < 0.9 ? shrinking_ + 1 : 0;
+    const double floor = it.cost - d * q / (1 - q);
+    if (shrinking_ >= 3 && floor > 0.5 * it.cost && floor > kStalledCost) {
+      stalled = true;
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
+    return ceres::SOLVER_CONTINUE;
+  }
+  bool stalled = false;
+
+ private:
+  static constexpr double kStalledCost = 1e-8;
+  double last_decrease_ = std::numeric_limits<double>::infinity();
+  int shrinking_ = 0;
+};
+
 Solve RunSolver(const Aircraft& ac, const Environment& env, const TrimSetting& s, Unknowns z,
                 bool bounded) {
   SilenceSolverLogging();
@@ -233,12 +261,16 @@ Solve RunSolver(const Aircraft& ac, const Environment& env, const TrimSetting& s
   options.num_threads = 1;
   options.logging_type = ceres::SILENT;
   options.minimizer_progress_to_stdout = false;
+  StallOnALimit stall;
+  if (bounded) options.callbacks.push_back(&stall);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   const double fresh = FreshCost(Residuals(ac, env, s, z));
-  const bool converged = summary.termination_type == ceres::CONVERGENCE && fresh < kConvergedCost;
-  return {z, fresh, converged, static_cast<int>(summary.iterations.size()),
-          summary.termination_type};
+  // A stall on a limit is the bounded problem's solution: CONVERGENCE, at a cost far from a trim.
+  const ceres::TerminationType termination =
+      stall.stalled ? ceres::CONVERGENCE : summary.termination_type;
+  const bool converged = termination == ceres::CONVERGENCE && fresh < kConvergedCost;
+  return {z, fresh, converged, static_cast<int>(summary.iterations.size()), termination};
 }
 
 // A glide: the fixed throttle checked against its limits, and the flight-path angle left to the
@@ -426,6 +458,7 @@ TrimResult Trim(const Aircraft& ac, const TrimRequest& req) {
   }
   if (!best.converged) {
     // No trim inside the limits: find out whether one exists outside them, to say by how much.
+    const std::string stopped_at = AtLimits(ac, s, best.z);
     const Solve free = RunSolver(ac, env, s, guess, /*bounded=*/false);
     if (free.converged) {
       if (auto why = LimitViolation(ac, s, free.z)) throw NoSolutionError("no trim: " + *why);
@@ -435,14 +468,13 @@ TrimResult Trim(const Aircraft& ac, const TrimRequest& req) {
     const auto size = [](double v) { return std::isfinite(v) ? std::abs(v) : HUGE_VAL; };
     for (int i = 1; i < kUnknowns; ++i)
       if (size(r[i]) > size(r[worst])) worst = i;
-    const std::string at_limit = AtLimits(ac, s, best.z);
     const std::string solver =
         best.termination == ceres::CONVERGENCE
             ? ""
             : std::string(" (solver: ") + ceres::TerminationTypeToString(best.termination) + ")";
     throw NoSolutionError("no trim: did not converge" + solver + "; largest scaled residual " +
                           FormatNumber(r[worst]) + " in " + kResidualNames[worst] +
-                          (at_limit.empty() ? "" : "; at its limit: " + at_limit));
+                          (stopped_at.empty() ? "" : "; at its limit: " + stopped_at));
   }
 
   TrimResult res;
