@@ -41,9 +41,9 @@ target_link_options(fuzz_inputs PRIVATE -fsanitize=fuzzer,address,undefined)
 # libFuzzer target over the DAVE-ML reader (flightsim check FILE.dml): src/daveml*.cpp with the
 # same instrumentation; Debian's expat (not instrumented, as yaml-cpp above).
 find_package(EXPAT 2.2 REQUIRED)
-add_executable(fuzz_daveml fuzz_daveml.cpp ${PROJECT_SOURCE_DIR}/src/daveml.cpp
-  ${PROJECT_SOURCE_DIR}/src/xml_tree.cpp ${PROJECT_SOURCE_DIR}/src/input_file.cpp
-  ${PROJECT_SOURCE_DIR}/src/daveml_units.cpp ${PROJECT_SOURCE_DIR}/src/daveml_check.cpp)
+file(GLOB FUZZ_DAVEML_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/daveml*.cpp)
+add_executable(fuzz_daveml fuzz_daveml.cpp ${FUZZ_DAVEML_SOURCES}
+  ${PROJECT_SOURCE_DIR}/src/xml_tree.cpp ${PROJECT_SOURCE_DIR}/src/input_file.cpp)
 target_include_directories(fuzz_daveml PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(fuzz_daveml PRIVATE EXPAT::EXPAT)
 target_compile_options(fuzz_daveml PRIVATE ${FLIGHTSIM_WARNINGS} -g
