@@ -1,0 +1,105 @@
+// A JSBSim aircraft's <aerodynamics>: its axes and terms compiled (jsbsim_program.hpp).
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "flightsim/errors.hpp"
+#include "jsbsim_aircraft_reader.hpp"
+
+namespace flightsim::detail::fdm_config {
+
+void Reader::ReadAerodynamics(Aircraft& ac) {
+  const Element& aero = RequiredChild(file_, *root_, "aerodynamics");
+  if (aero.Attribute("file") != nullptr)
+    Fail(file_, aero, "an aerodynamics kept in another file is not supported");
+  jsbsim::ProgramCompiler compiler(file_);
+  ProgramInputs inputs;
+  SupplyProperties(ac, compiler, inputs);
+  // Definitions: the aerodynamics' own functions, the systems' functions and components.
+  for (const Element* f : Children(aero, "function"))
+    compiler.Define(jsbsim::CanonicalProperty(AttributeOr(*f, "name")), *f, file_);
+  for (const Element* f : functions_)
+    compiler.Define(jsbsim::CanonicalProperty(AttributeOr(*f, "name")), *f, file_);
+  std::map<std::string, std::string> refused;  // property -> why its component is refused
+  for (const Element* c : components_) {
+    try {
+      compiler.DefineComponent(*c, file_);
+    } catch (const InputError& e) {
+      for (const std::string& p : ComponentProperties(*c)) refused[p] = e.what();
+    }
+  }
+  // The axes and their terms.
+  bool lift_drag = false, body_xyz = false, axial_normal = false;
+  for (const Element* axis : Children(aero, "axis")) {
+    const std::string name = AttributeOr(*axis, "name");
+    const std::string frame = AttributeOr(*axis, "frame");
+    int index = -1;
+    if (name == "DRAG" || name == "X" || name == "AXIAL") index = 0;
+    if (name == "SIDE" || name == "Y") index = 1;
+    if (name == "LIFT" || name == "Z" || name == "NORMAL") index = 2;
+    if (name == "ROLL") index = 3;
+    if (name == "PITCH") index = 4;
+    if (name == "YAW") index = 5;
+    if (index < 0)
+      Fail(file_, *axis,
+           "axis name '" + name +
+               "' is not one of LIFT, DRAG, SIDE, X, Y, Z, AXIAL, NORMAL, ROLL, "
+               "PITCH, YAW");
+    lift_drag |= name == "DRAG" || name == "LIFT";
+    body_xyz |= name == "X" || name == "Y" || name == "Z";
+    axial_normal |= name == "AXIAL" || name == "NORMAL";
+    if (!frame.empty() && frame != "BODY" && !(index >= 3 && frame == "STABILITY") &&
+        !(index < 3 && frame == "STABILITY"))
+      Fail(file_, *axis, "frame '" + frame + "' is not supported (BODY or STABILITY)");
+    if (index < 3) {
+      if (frame == "STABILITY") aero_->force_axes = JsbsimAxes::kStability;
+    } else if (frame == "STABILITY") {
+      aero_->moment_axes = JsbsimAxes::kStability;
+    }
+    for (const Element* f : Children(*axis, "function")) {
+      const int slot = compiler.Term(*f, file_);
+      const bool at_cg = AttributeOr(*f, "apply_at_cg") == "true";
+      if (at_cg && index >= 3) Fail(file_, *f, "apply_at_cg is for a force axis");
+      (at_cg ? aero_->terms_at_cg[index] : aero_->terms[index]).push_back(slot);
+    }
+  }
+  if (static_cast<int>(lift_drag) + static_cast<int>(body_xyz) + static_cast<int>(axial_normal) > 1)
+    Fail(file_, aero, "mixes the force axes of LIFT/DRAG, X/Y/Z and AXIAL/NORMAL");
+  if (aero_->force_axes != JsbsimAxes::kStability)
+    aero_->force_axes = body_xyz       ? JsbsimAxes::kBody
+                        : axial_normal ? JsbsimAxes::kBodyAxialNormal
+                                       : JsbsimAxes::kWind;
+  BindUnresolved(compiler, refused, inputs);
+  auto model = std::make_shared<daveml::Model>(compiler.Compile());
+  if (model->variables.size() > static_cast<std::size_t>(kMaxJsbsimSlots) ||
+      model->stack_depth > kMaxJsbsimStack ||
+      model->lookups.size() > static_cast<std::size_t>(kMaxJsbsimLookups))
+    Fail(file_, aero,
+         "compiles to " + std::to_string(model->variables.size()) + " properties, " +
+             std::to_string(model->lookups.size()) + " look-ups and a stack depth of " +
+             std::to_string(model->stack_depth) + "; an aircraft evaluates at most " +
+             std::to_string(kMaxJsbsimSlots) + ", " + std::to_string(kMaxJsbsimLookups) + " and " +
+             std::to_string(kMaxJsbsimStack));
+  for (const daveml::Variable& v : model->variables) aero_->initial.push_back(v.initial);
+  for (const auto& [slot, q] : inputs) {
+    aero_->inputs.push_back({slot, q});
+    aero_->has_alphadot |= q == Q::kAlphadotRadSec || q == Q::kAlphadotDegSec;
+    aero_->has_cl_squared |= q == Q::kClSquared;
+    if (q == Q::kBetadotRadSec || q == Q::kBetadotDegSec)
+      warnings_.push_back(file_ +
+                          ": the aerodynamics reads aero/betadot, which flightsim "
+                          "takes as 0 (it solves alphadot only)");
+  }
+  aero_->model = std::move(model);
+  aero_->rp_from_cg_ft = jsbsim::BodyFromStructural(*aerorp_, cg_) / kJsbsimFoot;
+  aero_->Sw_sqft = ac.geometry.S / (kJsbsimFoot * kJsbsimFoot);
+  aero_->bw_ft = ac.geometry.b / kJsbsimFoot;
+  aero_->cbarw_ft = ac.geometry.c / kJsbsimFoot;
+  aero_->file = file_;
+  Aerodynamics a;
+  a.jsbsim = aero_;
+  ac.aerodynamics = a;
+}
+}  // namespace flightsim::detail::fdm_config
