@@ -2,11 +2,15 @@
 // kind (analysis_model.hpp) once.
 #include "flightsim/analysis.hpp"
 
+#include <cmath>
+#include <string>
+#include <tuple>
 #include <variant>
 
 #include "analysis_finite.hpp"
 #include "analysis_model.hpp"
 #include "flightsim/dynamics.hpp"
+#include "flightsim/format.hpp"
 #include "flightsim/linearize.hpp"
 #include "flightsim/types.hpp"
 
@@ -32,18 +36,39 @@ Condition StartCondition(const Aircraft& aircraft) {
   return VisitModel(aircraft, [](const auto& model) { return model.Start(); });
 }
 
-BodyLoads LoadsAt(const Aircraft& aircraft, double altitude, const Eigen::Vector3d& v_B,
-                  const Eigen::Vector3d& w_B, const ControlVector<double>& u, double alphadot) {
+BodyLoads LoadsAt(const Aircraft& aircraft, const LoadsState& state) {
   if (!aircraft.aerodynamics)
     throw InputError("LoadsAt: the aircraft has no `aerodynamics` (a stability-derivative set)");
-  const AirData<double> air = ComputeAirData<double>(v_B, altitude, Environment{});
-  AeroInputs<double> in = ComputeAeroInputs(aircraft.geometry, air, w_B, u);
-  in.alphadot_hat = alphadot * aircraft.geometry.c / (2 * air.V);
-  const AeroCoefficients<double> c = AeroCoefficientsAt(aircraft, air, altitude, w_B, in);
+  const AmbientAir<double>& ambient = state.ambient;
+  for (const auto& [field, value, positive] :
+       {std::tuple{"ambient.altitude", ambient.altitude, false},
+        std::tuple{"ambient.density_altitude", ambient.density_altitude, false},
+        std::tuple{"ambient.temperature", ambient.temperature, true},
+        std::tuple{"ambient.pressure", ambient.pressure, true},
+        std::tuple{"ambient.density", ambient.density, true},
+        std::tuple{"ambient.speed_of_sound", ambient.speed_of_sound, true},
+        std::tuple{"alphadot", state.alphadot, false}})
+    if (!std::isfinite(value) || (positive && value <= 0))
+      throw InputError(std::string("LoadsState::") + field + " must be " +
+                       (positive ? "finite and > 0" : "finite") + ", got " + FormatNumber(value));
+  if (!state.v_B.allFinite() || state.v_B.norm() <= 0)
+    throw InputError("LoadsState::v_B must be finite with a nonzero airspeed");
+  if (!state.w_B.allFinite()) throw InputError("LoadsState::w_B must be finite");
+  if (!state.u.allFinite()) throw InputError("LoadsState::u must be finite");
+  const AirData<double> air = ComputeAirData(state.v_B, ambient);
+  AeroInputs<double> in = ComputeAeroInputs(aircraft.geometry, air, state.w_B, state.u);
+  in.alphadot_hat = state.alphadot * aircraft.geometry.c / (2 * air.V);
+  const AeroCoefficients<double> c = AeroCoefficientsAt(aircraft, air, ambient, state.w_B, in);
   const AeroLoads<double> aero =
       AeroLoadsInBodyAxes(aircraft.geometry, air.qbar * aircraft.geometry.S, air.alpha, c);
-  const PropulsionLoads<double> thrust = PropulsionAt(aircraft, air, altitude, w_B, u);
+  const PropulsionLoads<double> thrust = PropulsionAt(aircraft, air, ambient, state.w_B, state.u);
   return {aero.force_B, aero.moment_B, thrust.force_B, thrust.moment_B};
+}
+
+BodyLoads LoadsAt(const Aircraft& aircraft, double altitude, const Eigen::Vector3d& v_B,
+                  const Eigen::Vector3d& w_B, const ControlVector<double>& u, double alphadot) {
+  return LoadsAt(aircraft,
+                 LoadsState{IsaAmbientAir(altitude, Environment{}), v_B, w_B, u, alphadot});
 }
 
 OperatingPoint TrimAt(const Aircraft& aircraft, const TrimRequest& request) {

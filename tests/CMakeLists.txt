@@ -55,8 +55,9 @@ set_tests_properties(python_tests PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
   ENVIRONMENT "FLIGHTSIM_EXE=$<TARGET_FILE:flightsim_cli>")
 
 # The JSBSim comparison harness (tools/jsbsim_compare.py, docs/jsbsim-fleet.md): its pytest
-# suite in the .venv, against JSBSim itself (the pinned jsbsim package). Skipped only where the
-# .venv has no jsbsim.
+# suite in the .venv, against JSBSim itself (the pinned jsbsim package), with this build's
+# flightsim for the loads compared at JSBSim's states. Skipped only where the .venv has no jsbsim.
 add_test(NAME jsbsim_compare_tests
   COMMAND /bin/sh ${PROJECT_SOURCE_DIR}/tools/tests/run.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(jsbsim_compare_tests PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+set_tests_properties(jsbsim_compare_tests PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+  ENVIRONMENT "FLIGHTSIM_EXE=$<TARGET_FILE:flightsim_cli>")

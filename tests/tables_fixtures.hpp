@@ -86,7 +86,7 @@ inline AeroCoefficients<double> CoefficientsAt(const Aircraft& ac, double alpha,
   u << controls.x(), controls.y(), controls.z(), 0.5;
   AeroInputs<double> in = ComputeAeroInputs(ac.geometry, air, w_B, u);
   in.alphadot_hat = alphadot * ac.geometry.c / (2.0 * V);
-  return AeroCoefficientsAt(ac, air, 1000.0, w_B, in);
+  return AeroCoefficientsAt(ac, air, IsaAmbientAir(1000.0, env), w_B, in);
 }
 
 }  // namespace flightsim::testing

@@ -136,11 +136,12 @@ TEST(CliOutputIdentity, AnOutputBesideTheInputsIsWritten) {
 }
 
 // The one place: every library loader the command line calls (LoadAircraft, daveml::LoadModel,
-// LoadLoopSpec, LoadInputHistory) is called from apps/flightsim/cli_common.cpp, whose doors
-// register what was read; a command that called one directly would forget its inputs.
+// LoadLoopSpec, LoadInputHistory, LoadLoadsStates) is called from apps/flightsim/cli_common.cpp,
+// whose doors register what was read; a command that called one directly would forget its inputs.
 TEST(CliOutputIdentity, OnlyTheLoadersOfCliCommonRead) {
   const fs::path apps = fs::path(FLIGHTSIM_DATA_DIR) / ".." / "apps" / "flightsim";
-  const std::regex loader(R"(\b(LoadAircraft|LoadModel|LoadLoopSpec|LoadInputHistory)\s*\()");
+  const std::regex loader(
+      R"(\b(LoadAircraft|LoadModel|LoadLoopSpec|LoadInputHistory|LoadLoadsStates)\s*\()");
   int files = 0;
   for (const auto& entry : fs::directory_iterator(apps)) {
     const std::string name = entry.path().filename().string();

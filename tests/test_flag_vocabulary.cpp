@@ -47,7 +47,7 @@ TEST(FlagVocabulary, EveryRefusedFieldNamesItsFlag) {
 // own units.
 TEST(FlagVocabulary, UnitsWhereATablePrintsADimensionalValue) {
   for (const char* command : {"trim", "linearize", "derivs", "modes", "sweep", "step", "impulse",
-                              "doublet", "sim", "cg-sweep", "tf", "freq", "loop"}) {
+                              "doublet", "sim", "cg-sweep", "tf", "freq", "loop", "loads"}) {
     const CliResult help = RunCli(std::string(command) + " --help");
     EXPECT_EQ(help.status, 0) << command;
     EXPECT_NE(help.out.find("--units"), std::string::npos) << command << "\n" << help.out;

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "flag_vocabulary.hpp"
 #include "flightsim/aircraft.hpp"
@@ -51,6 +52,7 @@ LoadedAircraft LoadAircraftFile(const std::string& path);
 daveml::Model LoadModelFile(const std::string& path);
 LoopSpec LoadLoopSpecFile(const std::string& path);
 InputHistory LoadInputHistoryFile(const std::string& path);
+std::vector<LoadsState> LoadLoadsStatesFile(const std::string& path);
 
 struct Case {
   Aircraft aircraft;

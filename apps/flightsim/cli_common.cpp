@@ -70,6 +70,12 @@ InputHistory LoadInputHistoryFile(const std::string& path) {
   return history;
 }
 
+std::vector<LoadsState> LoadLoadsStatesFile(const std::string& path) {
+  std::vector<LoadsState> states = LoadLoadsStates(path);
+  RegisterInput(path);
+  return states;
+}
+
 Case LoadCase(const CommonOptions& o) {
   LoadedAircraft loaded = LoadAircraftFile(o.aircraft_path);
   Case c{std::move(loaded.aircraft), {}, {}};

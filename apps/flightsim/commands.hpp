@@ -21,5 +21,6 @@ void AddTfCommand(CLI::App& app);
 void AddFreqCommand(CLI::App& app);
 void AddLoopCommand(CLI::App& app);
 void AddCheckCommand(CLI::App& app);
+void AddLoadsCommand(CLI::App& app);
 
 }  // namespace flightsim::cli

@@ -75,7 +75,8 @@ constexpr Command kCommands[] = {{"trim", flightsim::cli::AddTrimCommand},
                                  {"tf", flightsim::cli::AddTfCommand},
                                  {"freq", flightsim::cli::AddFreqCommand},
                                  {"loop", flightsim::cli::AddLoopCommand},
-                                 {"check", flightsim::cli::AddCheckCommand}};
+                                 {"check", flightsim::cli::AddCheckCommand},
+                                 {"loads", flightsim::cli::AddLoadsCommand}};
 
 }  // namespace
 

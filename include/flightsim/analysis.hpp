@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "flightsim/air_data.hpp"
 #include "flightsim/aircraft.hpp"
 #include "flightsim/condition.hpp"
 #include "flightsim/derivatives.hpp"
@@ -62,11 +63,34 @@ struct BodyLoads {
   Eigen::Vector3d thrust_force = Eigen::Vector3d::Zero(), thrust_moment = Eigen::Vector3d::Zero();
 };
 
-// The loads of an aircraft with `aerodynamics` at ISA `altitude` (m), air-relative body velocity
-// v_B (m/s), body rates w_B (rad/s), controls u and alphadot (rad/s, given, not solved): for
-// comparing a model with another implementation of it (a JSBSim model with JSBSim).
+// One state at which LoadsAt evaluates the models: the air the models read (AmbientAir: the
+// altitude and density altitude their tables read, temperature, pressure, density, speed of
+// sound; SI), the air-relative body velocity v_B (m/s), body rates w_B (rad/s), controls u and
+// alphadot (rad/s, given, not solved).
+struct LoadsState {
+  AmbientAir<double> ambient{};
+  Eigen::Vector3d v_B = Eigen::Vector3d::Zero(), w_B = Eigen::Vector3d::Zero();
+  ControlVector<double> u = ControlVector<double>::Zero();
+  double alphadot = 0;
+};
+
+// The loads of an aircraft with `aerodynamics` at `state`, through the dynamics' own model
+// calls (AeroCoefficientsAt, PropulsionAt) with the state's air instead of the ISA: for
+// comparing a model with another implementation of it at that implementation's own air data (a
+// JSBSim model with JSBSim: docs/jsbsim-fleet.md). InputError naming the field
+// (`LoadsState::ambient.density`, `LoadsState::v_B`, ...) for a value that is not finite, an
+// atmosphere value or an airspeed that is not positive.
+BodyLoads LoadsAt(const Aircraft& aircraft, const LoadsState& state);
+
+// The same in the ISA at `altitude` (m): the state's ambient air IsaAmbientAir(altitude).
 BodyLoads LoadsAt(const Aircraft& aircraft, double altitude, const Eigen::Vector3d& v_B,
                   const Eigen::Vector3d& w_B, const ControlVector<double>& u, double alphadot);
+
+// The states of a JSON states file (docs/cli/loads.md: `{"states": [{"altitude": ..., ...}]}`,
+// SI and rad), read by the aircraft loader's strict reader (JSON is YAML's flow style; its cap
+// of 20,000 nodes holds about 600 states). InputError, one line `FILE:LINE: states[I].KEY: ...`,
+// for a missing, unknown or repeated key or a value outside its range.
+std::vector<LoadsState> LoadLoadsStates(const std::string& path);
 
 // The condition analyses start from: the file's `condition`, or, for a stability-derivative
 // set without `aerodynamics`, its reference condition (altitude, speed, density).

@@ -81,10 +81,12 @@ AeroLoads<T> AeroLoadsInBodyAxes(const Geometry& geo, const T& qS, const T& alph
 // aero/alphadot; a DAVE-ML model has no alphadot input), so the dynamics evaluate once where
 // they do not; a caller that asks for it gets CL_alphadot_hat (a JSBSim model evaluates twice
 // for it).
+// `ambient` is the air the models read (the altitude, the atmosphere's state): the dynamics'
+// ISA (IsaAmbientAir), or another implementation's air for a comparison (LoadsAt).
 template <typename T>
-AeroCoefficients<T> AeroCoefficientsAt(const Aircraft& ac, const AirData<T>& air, const T& altitude,
-                                       const Vector3<T>& w_B, const AeroInputs<T>& in,
-                                       bool* alphadot_matters = nullptr) {
+AeroCoefficients<T> AeroCoefficientsAt(const Aircraft& ac, const AirData<T>& air,
+                                       const AmbientAir<T>& ambient, const Vector3<T>& w_B,
+                                       const AeroInputs<T>& in, bool* alphadot_matters = nullptr) {
   const Aerodynamics& a = *ac.aerodynamics;
   if (alphadot_matters != nullptr)
     *alphadot_matters = a.tables   ? a.tables->has_alphadot
@@ -92,33 +94,33 @@ AeroCoefficients<T> AeroCoefficientsAt(const Aircraft& ac, const AirData<T>& air
                                    : !a.daveml;
   if (a.tables) return TablesAeroCoefficients(*a.tables, ac.geometry, air, w_B, in);
   if (a.jsbsim)
-    return JsbsimAeroCoefficients(*a.jsbsim, ac.geometry, air, altitude, w_B, in,
+    return JsbsimAeroCoefficients(*a.jsbsim, ac.geometry, air, ambient, w_B, in,
                                   alphadot_matters != nullptr);
   if (a.daveml)
     return DavemlAeroCoefficients(*a.daveml, ac.geometry,
-                                  FlightQuantitiesAt(air, altitude, w_B, in.controls));
+                                  FlightQuantitiesAt(air, ambient.altitude, w_B, in.controls));
   return LinearAeroCoefficients(a, in);
 }
 
 // The thrust from the aircraft's propulsion model: its engines, a DAVE-ML model or a JSBSim
-// model's engines (every engine at flightsim's throttle, in the standard atmosphere at the
-// altitude, with the air's density: the density altitude is the altitude on a standard day);
-// `thrust` is the force's x component.
+// model's engines (every engine at flightsim's throttle, in the air `ambient`: its density
+// altitude, pressure, temperature and speed of sound, with the air data's density); `thrust` is
+// the force's x component.
 template <typename T>
-PropulsionLoads<T> PropulsionAt(const Aircraft& ac, const AirData<T>& air, const T& altitude,
-                                const Vector3<T>& w_B, const ControlVector<T>& u) {
+PropulsionLoads<T> PropulsionAt(const Aircraft& ac, const AirData<T>& air,
+                                const AmbientAir<T>& ambient, const Vector3<T>& w_B,
+                                const ControlVector<T>& u) {
   if (ac.propulsion.jsbsim) {
     using std::cos;
     using std::sin;
-    const AtmosphereState<T> atm = Isa(altitude);
     const T cos_beta = cos(air.beta);
     const jsbsim::EngineConditions<T> conditions{
         air.mach,
-        altitude,
-        atm.pressure,
-        atm.temperature,
+        ambient.density_altitude,
+        ambient.pressure,
+        ambient.temperature,
         air.rho,
-        atm.speed_of_sound,
+        ambient.speed_of_sound,
         Vector3<T>(air.V * cos(air.alpha) * cos_beta, air.V * sin(air.beta),
                    air.V * sin(air.alpha) * cos_beta),
         w_B};
@@ -127,7 +129,8 @@ PropulsionLoads<T> PropulsionAt(const Aircraft& ac, const AirData<T>& air, const
     return PropulsionLoads<T>{p.force_B, p.moment_B, p.force_B.x()};
   }
   if (ac.propulsion.daveml)
-    return DavemlPropulsionLoads(*ac.propulsion.daveml, FlightQuantitiesAt(air, altitude, w_B, u));
+    return DavemlPropulsionLoads(*ac.propulsion.daveml,
+                                 FlightQuantitiesAt(air, ambient.altitude, w_B, u));
   return ComputePropulsion(ac.propulsion, u[kThrottle], air.rho, air.V);
 }
 
@@ -146,12 +149,12 @@ ModelEvaluation<T> EvaluateModel(const Aircraft& ac, const StateVector<T>& x,
   const T phi = x[kPhi], theta = x[kTheta], psi = x[kPsi];
 
   ModelEvaluation<T> ev;
-  const T altitude = T(env.reference_altitude) - x[kZ];
-  ev.air = ComputeAirData(v_B, altitude, env);
+  const AmbientAir<T> ambient = IsaAmbientAir(T(env.reference_altitude) - x[kZ], env);
+  ev.air = ComputeAirData(v_B, ambient);
   const T& V = ev.air.V;
   AeroInputs<T> in = ComputeAeroInputs(geo, ev.air, w_B, u);
 
-  const PropulsionLoads<T> thrust = PropulsionAt(ac, ev.air, altitude, w_B, u);
+  const PropulsionLoads<T> thrust = PropulsionAt(ac, ev.air, ambient, w_B, u);
   const Matrix3<T> R_EB = RotationEarthFromBody(phi, theta, psi);
 
   // Everything in the translational acceleration except the aerodynamic force, notes eq. (2.21)
@@ -170,13 +173,13 @@ ModelEvaluation<T> EvaluateModel(const Aircraft& ac, const StateVector<T>& x,
   const T Vxz = sqrt(Vxz2);
   bool alphadot_matters = true;
   const AeroCoefficients<T> c0 =
-      AeroCoefficientsAt(ac, ev.air, altitude, w_B, in, &alphadot_matters);
+      AeroCoefficientsAt(ac, ev.air, ambient, w_B, in, &alphadot_matters);
   const T k_hat = geo.c / (T(2) * V);  // alphadot_hat per alphadot
   const T numerator = -qS * c0.CL * Vxz / T(m) + v_B.x() * a_rest.z() - v_B.z() * a_rest.x();
   const T slope = qS * c0.CL_alphadot_hat * k_hat * Vxz / T(m);
   ev.alphadot = numerator / (Vxz2 + slope);
   in.alphadot_hat = ev.alphadot * k_hat;
-  ev.coefficients = alphadot_matters ? AeroCoefficientsAt(ac, ev.air, altitude, w_B, in) : c0;
+  ev.coefficients = alphadot_matters ? AeroCoefficientsAt(ac, ev.air, ambient, w_B, in) : c0;
   const AeroCoefficients<T>& c = ev.coefficients;
   const T ca = cos(ev.air.alpha), sa = sin(ev.air.alpha);
 
@@ -221,13 +224,13 @@ template <typename T>
 AeroLoads<T> EvaluateLoads(const Aircraft& ac, const StateVector<T>& x, const ControlVector<T>& u,
                            const Environment& env, const T& alphadot) {
   const Geometry& geo = ac.geometry;
-  const T altitude = T(env.reference_altitude) - x[kZ];
-  const AirData<T> air = ComputeAirData<T>(x.template segment<3>(kU), altitude, env);
+  const AmbientAir<T> ambient = IsaAmbientAir(T(env.reference_altitude) - x[kZ], env);
+  const AirData<T> air = ComputeAirData<T>(x.template segment<3>(kU), ambient);
   const Vector3<T> w_B = x.template segment<3>(kP);
   AeroInputs<T> in = ComputeAeroInputs<T>(geo, air, w_B, u);
   in.alphadot_hat = alphadot * geo.c / (T(2) * air.V);
-  const AeroCoefficients<T> c = AeroCoefficientsAt(ac, air, altitude, w_B, in);
-  const PropulsionLoads<T> thrust = PropulsionAt(ac, air, altitude, w_B, u);
+  const AeroCoefficients<T> c = AeroCoefficientsAt(ac, air, ambient, w_B, in);
+  const PropulsionLoads<T> thrust = PropulsionAt(ac, air, ambient, w_B, u);
   AeroLoads<T> loads = AeroLoadsInBodyAxes(geo, air.qbar * geo.S, air.alpha, c);
   loads.force_B += thrust.force_B;
   loads.moment_B += thrust.moment_B;

@@ -49,7 +49,8 @@ inline constexpr double kJsbsimRadToDeg = 57.295779513082320876;
 //   (each surface positive trailing edge down: left aileron = -aileron, right aileron =
 //   +aileron, elevator and rudder as flightsim's), -deg = -rad in degrees, mag- = |rad|,
 //   -norm = rad over the travel limit on its side; velocities/ve-kts = Vt sqrt(rho / rho0);
-//   atmosphere/T-R, P-psf the ISA's at the altitude.
+//   atmosphere/T-R, P-psf and position/h-sl-ft the ambient air's (AmbientAir: the dynamics'
+//   ISA at the altitude, or JSBSim's own air in a comparison).
 enum class JsbsimQuantity : int {
   kQbarPsf,
   kQbarUWPsf,
@@ -163,11 +164,11 @@ T NormalizedDeflection(const T& rad, const ControlLimit& l) {
 }
 }  // namespace detail
 
-// The properties at air data `air`, altitude (m), body rates w_B, controls u and alphadot
-// (rad/s); cl-squared 0 (JsbsimLoads sets it).
+// The properties at air data `air`, the ambient air (its altitude, temperature and pressure),
+// body rates w_B, controls u and alphadot (rad/s); cl-squared 0 (JsbsimLoads sets it).
 template <typename T>
 JsbsimQuantities<T> JsbsimQuantitiesAt(const JsbsimAerodynamics& a, const AirData<T>& air,
-                                       const T& altitude, const Vector3<T>& w_B,
+                                       const AmbientAir<T>& ambient, const Vector3<T>& w_B,
                                        const ControlVector<T>& u, const T& alphadot) {
   using std::abs;
   using std::cos;
@@ -197,7 +198,7 @@ JsbsimQuantities<T> JsbsimQuantitiesAt(const JsbsimAerodynamics& a, const AirDat
   set(Q::kBetadotDegSec, T(0.0));
   set(Q::kBi2vel, a.bw_ft / (T(2) * Vt));
   set(Q::kCi2vel, a.cbarw_ft / (T(2) * Vt));
-  const T h_ft = altitude / kJsbsimFoot;
+  const T h_ft = ambient.altitude / kJsbsimFoot;
   set(Q::kHOverBCg, h_ft / a.bw_ft);
   set(Q::kHOverBMac, h_ft / a.bw_ft);
   set(Q::kPAeroRadSec, w_B.x());
@@ -211,9 +212,8 @@ JsbsimQuantities<T> JsbsimQuantitiesAt(const JsbsimAerodynamics& a, const AirDat
   set(Q::kMach, air.mach);
   set(Q::kVeKts, air.V * sqrt(air.rho / kIsaRho0) / (1852.0 / 3600.0));
   set(Q::kRhoSlugsFt3, rho);
-  const AtmosphereState<T> atm = Isa(altitude);
-  set(Q::kTemperatureR, atm.temperature * 1.8);
-  set(Q::kPressurePsf, atm.pressure / kJsbsimPsf);
+  set(Q::kTemperatureR, ambient.temperature * 1.8);
+  set(Q::kPressurePsf, ambient.pressure / kJsbsimPsf);
   set(Q::kAltitudeFt, h_ft);
   const T de = u[kElevator], dal = -u[kAileron], dar = u[kAileron], dr = u[kRudder];
   set(Q::kElevatorRad, de);
@@ -326,13 +326,13 @@ JsbsimLoads<T> JsbsimLoadsAt(const JsbsimAerodynamics& a, JsbsimQuantities<T> q,
 // linear in it, as the dynamics' alphadot solve requires).
 template <typename T>
 AeroCoefficients<T> JsbsimAeroCoefficients(const JsbsimAerodynamics& a, const Geometry& geo,
-                                           const AirData<T>& air, const T& altitude,
+                                           const AirData<T>& air, const AmbientAir<T>& ambient,
                                            const Vector3<T>& w_B, const AeroInputs<T>& in,
                                            bool with_alphadot_slope) {
   JsbsimWorkspace<T> w;
   const T adot_per_hat = T(2) * air.V / geo.c;
   JsbsimQuantities<T> q =
-      JsbsimQuantitiesAt(a, air, altitude, w_B, in.controls, in.alphadot_hat * adot_per_hat);
+      JsbsimQuantitiesAt(a, air, ambient, w_B, in.controls, in.alphadot_hat * adot_per_hat);
   const auto coefficients = [&](const JsbsimLoads<T>& loads) {
     const T qS = air.qbar * geo.S;
     const Vector3<T> F = loads.force * kJsbsimPoundForce / qS;

@@ -70,7 +70,9 @@ def main(argv=None):
         doc = states.forces(a.aircraft, a.states, a.seed)
         if a.flightsim:
             fs, msg = flightsim_side.loads(a.flightsim, doc["file"], doc)
-            doc["flightsim"] = flightsim_side.compare(doc, fs) if fs else {"not_run": msg}
+            source = flightsim_side.aileron_source(doc["file"])
+            doc["flightsim"] = (flightsim_side.compare(doc, fs, source) if fs
+                                else {"not_run": msg})
         _write(doc, a.json)
     elif a.cmd == "trim":
         speeds = [float(v) for v in a.kcas.split(",")]

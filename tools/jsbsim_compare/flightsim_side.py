@@ -7,14 +7,14 @@ line on stderr):
   throttle, ...);
 - `flightsim modes FILE.xml --altitude M --cas M/S --json`: longitudinal/lateral modes and
   handling_qualities.verdicts[].level;
-- loads at given states: jsbsim-fdm's facade call `LoadsAt(aircraft, altitude, v_B, w_B, u,
-  alphadot)` (include/flightsim/analysis.hpp on that branch), expected on the CLI as
-  `flightsim loads FILE.xml --states STATES.json --json`, STATES.json being the `forces`
-  subcommand's document (each state's "state": the air data JSBSim had, SI and rad, alphadot =
-  0, surface positions, throttle per engine), answering
-  `{"states": [{"aero": {"force": [X, Y, Z], "moment": [L, M, N]}, "prop": {...}}, ...]}` in N
-  and N m, body axes (x forward, y right, z down), about the CG. Until that exists the
-  comparison is "not run", with flightsim's own message.
+- `flightsim loads FILE.xml --states STATES.json --json` (docs/cli/loads.md): STATES.json
+  holds, per state of the `forces` document, the air data JSBSim had (its "state": altitude,
+  density_altitude, temperature, pressure, density, speed_of_sound, uvw, pqr, alphadot = 0) and
+  the positions as flightsim's controls (elevator, aileron, rudder, throttle; `states_document`
+  says how); the answer is `{"states": [{"aero": {"force": [X, Y, Z], "moment": [L, M, N]},
+  "prop": {...}}, ...]}` in N and N m, body axes (x forward, y right, z down), about the CG.
+  flightsim's strict reader takes exactly those keys (not the whole forces document, whose
+  200 records of some 200 values each are past its cap of 20,000 values).
 
 The loads must be evaluated at JSBSim's air data (density, pressure, temperature, speed of
 sound: the state's fields), not at an ISA altitude: JSBSim's standard atmosphere
@@ -29,6 +29,7 @@ import os
 import subprocess
 import tempfile
 
+from .model import aero_properties
 from .states import COMPONENTS, settled
 
 
@@ -83,10 +84,67 @@ def modes(binary, xml, altitude_m, cas_mps, glider=False):
             "verdicts": doc.get("handling_qualities", {}).get("verdicts", [])}
 
 
+AIR_KEYS = ("altitude", "density_altitude", "temperature", "pressure", "density",
+            "speed_of_sound", "uvw", "pqr", "alphadot")
+
+
+def aileron_source(xml):
+    """Which of JSBSim's aileron positions give flightsim's one aileron (its reader: left =
+    -aileron, right = +aileron): the one the aerodynamics reads when it reads only one
+    ("left": aileron = -left; "right": aileron = right), else both ("both": (right - left) / 2,
+    exact only where the two are antisymmetric)."""
+    props = aero_properties(xml)
+    left = any(p.startswith(("fcs/left-aileron-pos", "fcs/mag-left-aileron")) for p in props)
+    right = any(p.startswith(("fcs/right-aileron-pos", "fcs/mag-right-aileron")) for p in props)
+    if left and not right:
+        return "left"
+    if right and not left:
+        return "right"
+    return "both"
+
+
+def controls(state, source):
+    """flightsim's controls at a JSBSim state, and why they do not set JSBSim's positions (None
+    where they do): flightsim has one antisymmetric aileron and one throttle for every engine."""
+    if source == "left":
+        aileron = -state["left_aileron"]
+    elif source == "right":
+        aileron = state["right_aileron"]
+    else:
+        aileron = state["aileron"]
+    thr = state["throttle"] or [0.0]
+    why = None
+    if source == "both" and abs(state["left_aileron"] + state["right_aileron"]) > 1e-12:
+        why = "ailerons not antisymmetric"
+    elif max(thr) - min(thr) > 1e-12:
+        why = "engines at different throttles"
+    return {"elevator": state["elevator"], "aileron": aileron, "rudder": state["rudder"],
+            "throttle": thr[0]}, why
+
+
+def states_document(forces_doc, source):
+    """The states file of `flightsim loads` for a forces document."""
+    out = []
+    for rec in forces_doc["states"]:
+        s = rec["state"]
+        st = {}
+        for k in AIR_KEYS:
+            if k == "density_altitude" and k not in s:
+                # results recorded before the harness read atmosphere/density-altitude: JSBSim's
+                # standard day gives the altitude itself (measured: 2e-11 ft apart at 12,345 ft)
+                st[k] = s["altitude"]
+            else:
+                st[k] = s[k]
+        st.update(controls(s, source)[0])
+        out.append(st)
+    return {"states": out}
+
+
 def loads(binary, xml, forces_doc):
     """flightsim's loads at the states of a `forces` document (see the module's docstring)."""
+    doc_in = states_document(forces_doc, aileron_source(xml))
     with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
-        json.dump(forces_doc, f)
+        json.dump(doc_in, f)
         path = f.name
     try:
         doc, msg = run(binary, "loads", xml, "--states", path)
@@ -97,18 +155,28 @@ def loads(binary, xml, forces_doc):
     return doc.get("states"), ""
 
 
-def compare(forces_doc, fs_states):
+def compare(forces_doc, fs_states, source):
     """The largest difference of each component over the states, relative to the state's force
     scale (qbar S for X, Y, Z; qbar S b for L, N; qbar S c for M), aero and prop separately,
-    over the states whose JSBSim loads settled (states.settled)."""
+    over the states whose JSBSim loads settled (states.settled) and whose positions flightsim's
+    controls set (`controls`); the others are counted by reason."""
     out = {}
+    left_out = {}
+    used = []
+    for i, rec in enumerate(forces_doc["states"][:len(fs_states)]):
+        if not settled(rec):
+            continue
+        why = controls(rec["state"], source)[1]
+        if why:
+            left_out[why] = left_out.get(why, 0) + 1
+            continue
+        used.append(i)
     for part in ("aero", "prop"):
         worst = {c: 0.0 for c in COMPONENTS}
         where = {c: None for c in COMPONENTS}
-        for i, (rec, fs) in enumerate(zip(forces_doc["states"], fs_states)):
-            if not settled(rec):
-                continue
-            js = rec["jsbsim"]
+        for i in used:
+            js = forces_doc["states"][i]["jsbsim"]
+            fs = fs_states[i]
             sc = js["scale"]
             scales = [sc["force"]] * 3 + [sc["moment_lateral"], sc["moment_pitch"],
                                           sc["moment_lateral"]]
@@ -120,7 +188,9 @@ def compare(forces_doc, fs_states):
                     worst[c], where[c] = d, i
         out[part] = {"max_relative": worst, "state": where}
     out["max_relative"] = max(max(out[p]["max_relative"].values()) for p in ("aero", "prop"))
-    out["states"] = sum(1 for r in forces_doc["states"][:len(fs_states)] if settled(r))
+    out["states"] = len(used)
+    out["aileron_source"] = source
+    out["left_out"] = left_out
     return out
 
 

@@ -95,7 +95,8 @@ def run_aircraft(name, cls, a, forces_docs=None):
         res["readback"] = readback_errors(fdoc)
         res["defaulted"] = fdoc.get("defaulted", {}).get("properties", [])
         fs, msg = flightsim_side.loads(a.flightsim, m.xml, fdoc)
-        res["forces"] = flightsim_side.compare(fdoc, fs) if fs else {"not_run": msg}
+        res["forces"] = (flightsim_side.compare(fdoc, fs, flightsim_side.aileron_source(m.xml))
+                         if fs else {"not_run": msg})
     except Exception as e:
         res["states"] = 0
         res["forces_error"] = f"{type(e).__name__}: {e}"
@@ -250,6 +251,15 @@ def render(rows, fleet, meta):
             notes.append((name, f"forces not compared: {f['not_run']}"))
         elif "max_relative" in f:
             fm = _fmt_rel(f["max_relative"])
+            if f["max_relative"] > 1e-6:
+                part, comp = max(((p, c) for p in ("aero", "prop")
+                                  for c in f[p]["max_relative"]),
+                                 key=lambda pc: f[pc[0]]["max_relative"][pc[1]])
+                fm += f" ({part} {comp})"
+            for why, n in (f.get("left_out") or {}).items():
+                notes.append((name, f"{n} settled states left out of the forces comparison: "
+                              f"{why} (flightsim has one antisymmetric aileron and one throttle "
+                              "for every engine: see the method)"))
         else:
             fm = "not run"
             notes.append((name, r.get("forces_error")))
@@ -412,7 +422,23 @@ METHOD = """## How each number is obtained
   thruster, moments about the CG, with a propeller's torque and gyroscopic moment), in N and
   N m. **Forces match** is the largest difference over the states and the six components,
   aerodynamic and propulsive apart, divided by the state's force scale: qbar S for X, Y, Z,
-  qbar S b for L and N, qbar S c̄ for M; the issue's bar is 1e-6.
+  qbar S b for L and N, qbar S c̄ for M; the issue's bar is 1e-6 (where it is passed, the cell
+  names the part and component).
+- **flightsim's loads.** `flightsim loads FILE.xml --states STATES.json --json`
+  (docs/cli/loads.md) at each settled state, with JSBSim's own air data, not flightsim's ISA:
+  the altitude (`position/h-sl-ft`), `atmosphere/density-altitude` (the engines' tables; results
+  recorded before the harness read it take the altitude, which JSBSim's standard day gives to
+  2e-11 ft), temperature, pressure, density, speed of sound, the body air velocity
+  `velocities/u|v|w-aero-fps`, the rates `velocities/p|q|r-aero-rad_sec`, alphadot 0, and the
+  positions as flightsim's controls: elevator and rudder as JSBSim has them, every engine's
+  throttle (`fcs/throttle-pos-norm[0]`), and one aileron. flightsim's reader takes left =
+  −aileron, right = +aileron, so where the aerodynamics reads only the left (or only the right)
+  aileron position, the aileron is −left (or right); where it reads both, or a property the
+  FCS makes of both (the c172x's `fcs/effective-aileron-pos`), (right − left)/2, and a state
+  whose two positions are not antisymmetric (a differential aileron's unequal travel up and
+  down) is one flightsim's controls cannot set: it is left out and counted, as are states whose
+  engines' throttles differ. The aircraft is loaded as the file gives it (its tanks' contents,
+  flaps 0, retractable gear up), as the states were set in JSBSim.
 - **Trims.** `trim AIRCRAFT`: per speed a fresh model, an initial-condition file (5,000 ft, the
   KCAS, gamma 0, heading north, `<running>-1`), mixture 1, magnetos 3, `run_ic()`, then
   `simulation/do_simple_trim = 1` (FGTrim, full). Reported: trimmed or not, alpha, theta,

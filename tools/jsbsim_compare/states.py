@@ -227,6 +227,7 @@ class StateSetter:
             "density": f["atmosphere/rho-slugs_ft3"] * U.SLUGFT3,
             "pressure": f["atmosphere/P-psf"] * U.PSF,
             "temperature": f["atmosphere/T-R"] * U.RANKINE,
+            "density_altitude": f["atmosphere/density-altitude"] * U.FT,
             "speed_of_sound": f["atmosphere/a-fps"] * U.FT,
             "airspeed": f["velocities/vt-fps"] * U.FT,
             "cas": f["velocities/vc-kts"] * U.KT,

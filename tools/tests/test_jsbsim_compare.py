@@ -244,7 +244,7 @@ def test_compare_reports_the_largest_scaled_difference(analytic_doc):
                    for part in ("aero", "prop")})
     i = 7
     fs[i]["aero"]["moment"][1] += 3e-6 * analytic_doc["states"][i]["jsbsim"]["scale"]["moment_pitch"]
-    c = flightsim_side.compare(analytic_doc, fs)
+    c = flightsim_side.compare(analytic_doc, fs, "both")
     assert c["aero"]["max_relative"]["M"] == pytest.approx(3e-6, rel=1e-6)
     assert c["aero"]["state"]["M"] == i
     assert c["aero"]["max_relative"]["X"] == 0.0 and c["prop"]["max_relative"]["N"] == 0.0
@@ -287,3 +287,28 @@ def test_accelerations_command_reads_flightsim_trim_json(tmp_path):
     acc = json.loads(out.read_text())["accelerations"]
     for k, v in p["accelerations"].items():  # as test_jsbsim_trim_and_its_accelerations_...
         assert acc[k] == pytest.approx(v, abs=1e-8)
+
+
+# -- flightsim's loads equal JSBSim's at JSBSim's states (issue 28, Deliver 3 and 4) ------------
+
+ROOT = os.path.dirname(os.path.dirname(HERE))
+FLIGHTSIM = os.environ.get("FLIGHTSIM_EXE") or os.path.join(ROOT, "build", "bin", "flightsim")
+# flightsim evaluates JSBSim's own functions in double precision at JSBSim's air data, with
+# JSBSim's unit factors: what is left is round-off of a few hundred operations and of the 12
+# digits `flightsim loads --json` prints (measured over the fleet: about 1e-12 of the force
+# scale). 1e-9 is far below any modelling error (a wrong unit factor, axis sign, reference
+# point or CG is 1e-4 to 1 of the scale) and 1000 times tighter than the issue's 1e-6.
+LOADS_TOL = 1e-9
+
+
+@pytest.mark.parametrize("name", ["c172x", "737", "XB-70", "sgs233", "F80C", "A4"])
+def test_flightsim_loads_equal_jsbsims(name):
+    if not os.path.exists(FLIGHTSIM):
+        pytest.skip(f"no flightsim binary at {FLIGHTSIM} (ctest sets FLIGHTSIM_EXE)")
+    doc = states.forces(name, n=12, seed=5)
+    fs, msg = flightsim_side.loads(FLIGHTSIM, doc["file"], doc)
+    assert fs is not None, msg
+    c = flightsim_side.compare(doc, fs, flightsim_side.aileron_source(doc["file"]))
+    assert c["states"] >= 6  # most of the 12 are compared (the rest counted in left_out)
+    worst = {p: max(c[p]["max_relative"].values()) for p in ("aero", "prop")}
+    assert worst["aero"] <= LOADS_TOL and worst["prop"] <= LOADS_TOL, c
