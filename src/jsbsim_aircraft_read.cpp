@@ -499,7 +499,11 @@ class Reader {
     const double Sh = htail_area_ / ft2, lh = htail_arm_ / ft, Sv = vtail_area_ / ft2,
                  lv = vtail_arm_ / ft;
     const Interval flaps = Reach("fcs/flap-pos-deg");
-    const double gear = options_.gear_down ? 1.0 : 0.0;
+    // The gear lever: down with `gear_down`. Its position moves only where the file's FCS
+    // makes gear/gear-pos-norm (a retractable gear's channel); else it stays at FGFCS's
+    // default, down (FGFCS::FGFCS: GearCmd = GearPos = 1), as a fixed gear is.
+    const double gear_cmd = options_.gear_down ? 1.0 : 0.0;
+    const double gear = producers_.count("gear/gear-pos-norm") != 0 ? gear_cmd : 1.0;
     return {
         {"metrics/Sw-sqft", Sw},
         {"metrics/bw-ft", bw},
@@ -527,8 +531,19 @@ class Reader {
         {"fcs/spoiler-pos-norm", options_.spoilers},
         {"fcs/spoiler-cmd-norm", options_.spoilers},
         {"gear/gear-pos-norm", gear},
-        {"gear/gear-cmd-norm", gear},
+        {"gear/gear-cmd-norm", gear_cmd},
     };
+  }
+
+  // A surface's -norm position that no component of the file's flight controls writes: JSBSim
+  // sets each form of a surface's position only from the component whose output it is
+  // (FGFCS::SetDePos, SetDaLPos, ...: a -rad output sets -rad, -deg and mag-, a -norm output
+  // only -norm), so such a -norm stays at its initial 0 (the SGS reads fcs/elevator-pos-norm
+  // that way).
+  bool UnwrittenNorm(const NamedQuantity& n) const {
+    const bool norm = n.quantity == Q::kElevatorNorm || n.quantity == Q::kLeftAileronNorm ||
+                      n.quantity == Q::kRightAileronNorm || n.quantity == Q::kRudderNorm;
+    return norm && producers_.count(n.property) == 0;
   }
 
   void ReadAerodynamics(Aircraft& ac) {
@@ -541,7 +556,7 @@ class Reader {
       inputs.emplace_back(compiler.Input(p), q);
     };
     for (const NamedQuantity& n : kQuantities)
-      if (IsSurface(n.quantity)) input(n.property, n.quantity);
+      if (IsSurface(n.quantity) && !UnwrittenNorm(n)) input(n.property, n.quantity);
     for (const auto& [p, v] : Constants(ac)) compiler.Constant(p, v);
     // Definitions: the aerodynamics' own functions, the systems' functions and components.
     for (const Element* f : Children(aero, "function"))
@@ -604,7 +619,13 @@ class Reader {
       if (const auto it = refused.find(p); it != refused.end()) throw InputError(it->second);
       bool bound = false;
       for (const NamedQuantity& n : kQuantities)
-        if (p == n.property) {
+        if (p == n.property && UnwrittenNorm(n)) {
+          compiler.Constant(p, 0.0);
+          warnings_.push_back(file_ + ": the aerodynamics reads " + p +
+                              ", which nothing in the file's flight controls writes; it is 0, as "
+                              "in JSBSim");
+          bound = true;
+        } else if (p == n.property) {
           input(p, n.quantity);
           bound = true;
         }

@@ -272,5 +272,45 @@ TEST(JsbsimAircraft, YamlNamesAJsbsimFile) {
   }
 }
 
+// The gear: JSBSim's gear/gear-pos-norm is FGFCS's default, 1 (down), unless the file's FCS
+// moves it. The pa28's fixed gear (no gear channel) is down whatever `gear_down` says, as its
+// gear drag term (CDgear = 0.03 qbar S gear-pos-norm) in JSBSim at every state; the 737's
+// retractable gear is up by default and down with `gear_down`.
+TEST(JsbsimAircraft, FixedGearIsDownRetractableGearFollowsGearDown) {
+  REQUIRE_JSBSIM(root);
+  const auto loads = [&](const char* name, bool gear_down) {
+    const fs::path yaml = fs::temp_directory_path() / "fs_jsbsim_gear.yaml";
+    std::ofstream(yaml) << "name: gear\njsbsim: {file: " << AircraftFile(root, name)
+                        << ", gear_down: " << (gear_down ? "true" : "false")
+                        << "}\ncondition: {altitude: 1000, speed: 50}\n";
+    return LoadsAt(LoadAircraft(yaml.string()).aircraft, 1000.0, Eigen::Vector3d(50, 0, 2),
+                   Eigen::Vector3d::Zero(), ControlVector<double>::Zero().eval(), 0.0);
+  };
+  const BodyLoads pa28_up = loads("pa28", false), pa28_down = loads("pa28", true);
+  EXPECT_EQ(pa28_up.aero_force, pa28_down.aero_force);  // the same program, the same constants
+  const BodyLoads b737_up = loads("737", false), b737_down = loads("737", true);
+  // The gear's drag is some 1e-3 of the 737's qbar S (1.1e5 N here): far above round-off.
+  EXPECT_LT(b737_down.aero_force.x(), b737_up.aero_force.x() - 1.0);
+}
+
+// A -norm position that nothing in the file's flight controls writes is 0, as in JSBSim
+// (FGFCS::SetDePos sets -norm only from a component's -norm output): the SGS's pitch table of
+// fcs/elevator-pos-norm reads 0 whatever the elevator (JSBSim 1.3.3 measured: 0.0 at an
+// elevator of -0.48 rad), so its loads do not depend on the elevator through it; the 787-8's
+// FCS writes its -norm (an aerosurface_scale of the -rad), which stays an input.
+TEST(JsbsimAircraft, UnwrittenNormPositionIsZero) {
+  REQUIRE_JSBSIM(root);
+  const LoadedAircraft sgs = LoadAircraft(AircraftFile(root, "SGS"));
+  const auto warned = [](const LoadedAircraft& l) {
+    return std::any_of(l.warnings.begin(), l.warnings.end(), [](const std::string& w) {
+      return w.find(
+                 "reads fcs/elevator-pos-norm, which nothing in the file's flight controls "
+                 "writes; it is 0") != std::string::npos;
+    });
+  };
+  EXPECT_TRUE(warned(sgs));
+  EXPECT_FALSE(warned(LoadAircraft(AircraftFile(root, "787-8"))));
+}
+
 }  // namespace
 }  // namespace flightsim

@@ -71,7 +71,7 @@ def main(argv=None):
         if a.flightsim:
             fs, msg = flightsim_side.loads(a.flightsim, doc["file"], doc)
             source = flightsim_side.aileron_source(doc["file"])
-            doc["flightsim"] = (flightsim_side.compare(doc, fs, source) if fs
+            doc["flightsim"] = (flightsim_side.compare(doc, fs, source) if fs is not None
                                 else {"not_run": msg})
         _write(doc, a.json)
     elif a.cmd == "trim":

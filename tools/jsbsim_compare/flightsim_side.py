@@ -91,8 +91,11 @@ AIR_KEYS = ("altitude", "density_altitude", "temperature", "pressure", "density"
 def aileron_source(xml):
     """Which of JSBSim's aileron positions give flightsim's one aileron (its reader: left =
     -aileron, right = +aileron): the one the aerodynamics reads when it reads only one
-    ("left": aileron = -left; "right": aileron = right), else both ("both": (right - left) / 2,
-    exact only where the two are antisymmetric)."""
+    ("left": aileron = -left; "right": aileron = right); "both" where it reads both: (right -
+    left) / 2, exact only where the two are antisymmetric; "difference" where it reads neither
+    but a property the FCS makes of them (the c172x's fcs/effective-aileron-pos = (left -
+    right) / 2): (right - left) / 2 again, exact where the FCS reads only their difference, so
+    such a state is compared whatever its positions (a wrong guess shows as a mismatch)."""
     props = aero_properties(xml)
     left = any(p.startswith(("fcs/left-aileron-pos", "fcs/mag-left-aileron")) for p in props)
     right = any(p.startswith(("fcs/right-aileron-pos", "fcs/mag-right-aileron")) for p in props)
@@ -100,12 +103,14 @@ def aileron_source(xml):
         return "left"
     if right and not left:
         return "right"
-    return "both"
+    return "both" if left else "difference"
 
 
 def controls(state, source):
-    """flightsim's controls at a JSBSim state, and why they do not set JSBSim's positions (None
-    where they do): flightsim has one antisymmetric aileron and one throttle for every engine."""
+    """flightsim's controls at a JSBSim state, and why they do not set JSBSim's state (None
+    where they do): flightsim has one antisymmetric aileron, one throttle 0..1 for every engine,
+    the mixture at 1 and no loads of a stopped piston engine (NoSolutionError: FGPiston stops
+    below 80 % of its idle rpm, and flightsim says so rather than give a windmilling thrust)."""
     if source == "left":
         aileron = -state["left_aileron"]
     elif source == "right":
@@ -118,15 +123,36 @@ def controls(state, source):
         why = "ailerons not antisymmetric"
     elif max(thr) - min(thr) > 1e-12:
         why = "engines at different throttles"
+    elif max(thr) > 1.0:
+        why = "throttle position beyond flightsim's 0..1 (the file's FCS scales it)"
+    elif any(abs(x - 1.0) > 1e-12 for x in state.get("mixture") or []):
+        why = "mixture position not 1 (the file's FCS leans it)"
+    elif not all(state.get("engine_running") or [True]):
+        why = "an engine stopped in JSBSim"
     return {"elevator": state["elevator"], "aileron": aileron, "rudder": state["rudder"],
             "throttle": thr[0]}, why
 
 
-def states_document(forces_doc, source):
-    """The states file of `flightsim loads` for a forces document."""
+def comparable(forces_doc, source):
+    """The indices of the states compared (settled in JSBSim, set by flightsim's controls:
+    `controls`), and the count of the others by reason."""
+    used, left_out = [], {}
+    for i, rec in enumerate(forces_doc["states"]):
+        if not settled(rec):
+            continue
+        why = controls(rec["state"], source)[1]
+        if why:
+            left_out[why] = left_out.get(why, 0) + 1
+            continue
+        used.append(i)
+    return used, left_out
+
+
+def states_document(forces_doc, source, used):
+    """The states file of `flightsim loads` for the states `used` of a forces document."""
     out = []
-    for rec in forces_doc["states"]:
-        s = rec["state"]
+    for i in used:
+        s = forces_doc["states"][i]["state"]
         st = {}
         for k in AIR_KEYS:
             if k == "density_altitude" and k not in s:
@@ -141,8 +167,13 @@ def states_document(forces_doc, source):
 
 
 def loads(binary, xml, forces_doc):
-    """flightsim's loads at the states of a `forces` document (see the module's docstring)."""
-    doc_in = states_document(forces_doc, aileron_source(xml))
+    """flightsim's loads at the comparable states of a `forces` document (`comparable`; see the
+    module's docstring), in their order; (None, flightsim's message) where it refuses, and
+    ([], "") where no state is comparable."""
+    used, _ = comparable(forces_doc, aileron_source(xml))
+    if not used:
+        return [], ""
+    doc_in = states_document(forces_doc, aileron_source(xml), used)
     with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
         json.dump(doc_in, f)
         path = f.name
@@ -156,27 +187,19 @@ def loads(binary, xml, forces_doc):
 
 
 def compare(forces_doc, fs_states, source):
-    """The largest difference of each component over the states, relative to the state's force
-    scale (qbar S for X, Y, Z; qbar S b for L, N; qbar S c for M), aero and prop separately,
-    over the states whose JSBSim loads settled (states.settled) and whose positions flightsim's
-    controls set (`controls`); the others are counted by reason."""
+    """The largest difference of each component over the comparable states (`comparable`: those
+    whose JSBSim loads settled and whose state flightsim's controls set; `fs_states` are
+    flightsim's loads at them, in order), relative to the state's force scale (qbar S for X, Y,
+    Z; qbar S b for L, N; qbar S c for M), aero and prop separately; the others are counted by
+    reason."""
+    used, left_out = comparable(forces_doc, source)
+    assert len(used) == len(fs_states), (len(used), len(fs_states))
     out = {}
-    left_out = {}
-    used = []
-    for i, rec in enumerate(forces_doc["states"][:len(fs_states)]):
-        if not settled(rec):
-            continue
-        why = controls(rec["state"], source)[1]
-        if why:
-            left_out[why] = left_out.get(why, 0) + 1
-            continue
-        used.append(i)
     for part in ("aero", "prop"):
         worst = {c: 0.0 for c in COMPONENTS}
         where = {c: None for c in COMPONENTS}
-        for i in used:
+        for i, fs in zip(used, fs_states):
             js = forces_doc["states"][i]["jsbsim"]
-            fs = fs_states[i]
             sc = js["scale"]
             scales = [sc["force"]] * 3 + [sc["moment_lateral"], sc["moment_pitch"],
                                           sc["moment_lateral"]]

@@ -96,7 +96,7 @@ def run_aircraft(name, cls, a, forces_docs=None):
         res["defaulted"] = fdoc.get("defaulted", {}).get("properties", [])
         fs, msg = flightsim_side.loads(a.flightsim, m.xml, fdoc)
         res["forces"] = (flightsim_side.compare(fdoc, fs, flightsim_side.aileron_source(m.xml))
-                         if fs else {"not_run": msg})
+                         if fs is not None else {"not_run": msg})
     except Exception as e:
         res["states"] = 0
         res["forces_error"] = f"{type(e).__name__}: {e}"
@@ -235,8 +235,8 @@ def render(rows, fleet, meta):
     # ---- the table
     w("## Each airplane")
     w("")
-    w("| aircraft | class | loads in JSBSim | states set (settled) | forces match (largest difference / "
-      "force scale) | JSBSim trims (of 9) | flightsim trims (of 9) | modes at cruise (Level) |")
+    w("| aircraft | class | loads in JSBSim | states set (settled) | forces match (largest difference / force "
+      "scale, at N states compared) | JSBSim trims (of 9) | flightsim trims (of 9) | modes at cruise (Level) |")
     w("|---|---|---|---|---|---|---|---|")
     notes = []
     for r in rows:
@@ -250,7 +250,10 @@ def render(rows, fleet, meta):
             fm = "not run"
             notes.append((name, f"forces not compared: {f['not_run']}"))
         elif "max_relative" in f:
-            fm = _fmt_rel(f["max_relative"])
+            if f["states"] == 0:
+                fm = "none comparable"
+            else:
+                fm = f"{_fmt_rel(f['max_relative'])} at {f['states']}"
             if f["max_relative"] > 1e-6:
                 part, comp = max(((p, c) for p in ("aero", "prop")
                                   for c in f[p]["max_relative"]),
@@ -258,8 +261,7 @@ def render(rows, fleet, meta):
                 fm += f" ({part} {comp})"
             for why, n in (f.get("left_out") or {}).items():
                 notes.append((name, f"{n} settled states left out of the forces comparison: "
-                              f"{why} (flightsim has one antisymmetric aileron and one throttle "
-                              "for every engine: see the method)"))
+                              f"{why} (see the method)"))
         else:
             fm = "not run"
             notes.append((name, r.get("forces_error")))

@@ -246,6 +246,8 @@ class StateSetter:
             "right_aileron": m.get("fcs/right-aileron-pos-rad", 0.0),
             "rudder": m.get("fcs/rudder-pos-rad", 0.0),
             "throttle": [m.get(f"fcs/throttle-pos-norm[{i}]", 0.0) for i in range(m.n_engines)],
+            # a file's FCS may lean it (c172x, c310: automatic mixture control of P-psf)
+            "mixture": [m.get(f"fcs/mixture-pos-norm[{i}]", 1.0) for i in range(m.n_engines)],
             "flaps_deg": m.get("fcs/flap-pos-deg", 0.0),
             "gear": m.get("gear/gear-pos-norm", None),
             "speedbrake": m.get("fcs/speedbrake-pos-norm", None),
@@ -285,6 +287,15 @@ class StateSetter:
         self.set_ic(alt, kcas=r.get("kcas"), mach=r.get("mach"), alpha=alpha, beta=beta)
         self.set_commands(r["elevator_cmd"], r["aileron_cmd"], r["rudder_cmd"], r["throttle_cmd"])
         self.m.run_ic()
+        if self.m.n_engines:
+            # every state starts its engines afresh (FGPropulsion::InitRunning(-1), which sets
+            # throttle and mixture to 1: the commands again after it); else an engine a
+            # previous state stopped (a piston engine above its mixture's ceiling) stays stopped
+            # at every later state
+            self.f["propulsion/set-running"] = -1
+            self.set_commands(r["elevator_cmd"], r["aileron_cmd"], r["rudder_cmd"],
+                              r["throttle_cmd"])
+            self.m.run_ic()
         vt = self.f["velocities/vt-fps"]
         p = r["p_hat"] * 2 * vt / self.b
         q = r["q_hat"] * 2 * vt / self.c
@@ -298,10 +309,13 @@ class StateSetter:
                 "settle": {"passes": passes, "change": change, "moving": moving}}
 
 
-def forces(aircraft, n=200, seed=1):
-    """The forces subcommand's document for one aircraft."""
+def forces(aircraft, n=200, seed=1, altitude_ft=None):
+    """The forces subcommand's document for one aircraft (every state at `altitude_ft` if
+    given, else drawn in sampling_ranges')."""
     m = Model(aircraft)
     ranges = sampling_ranges(m.xml)
+    if altitude_ft is not None:
+        ranges["altitude_ft"] = {"range": [altitude_ft, altitude_ft], "from": "given"}
     setter = StateSetter(m)
     records = [setter.at(s) for s in draw(ranges, n, seed)]
     return {
