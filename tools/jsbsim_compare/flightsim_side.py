@@ -129,6 +129,8 @@ def controls(state, source):
         why = "mixture position not 1 (the file's FCS leans it)"
     elif not all(state.get("engine_running") or [True]):
         why = "an engine stopped in JSBSim"
+    elif state["mach"] >= 1.0 and any(r is not None for r in state.get("engine_rpm") or []):
+        why = "Mach 1 or more with a piston engine (flightsim refuses: beyond its inlet model)"
     return {"elevator": state["elevator"], "aileron": aileron, "rudder": state["rudder"],
             "throttle": thr[0]}, why
 

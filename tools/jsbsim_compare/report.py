@@ -211,6 +211,19 @@ def render(rows, fleet, meta):
       "`../shared/reference/jsbsim-fleet.md` measured 25 of 42, 96 of 378); with the "
       f"FlightGear-only properties some models read set to 0, {d_ac} airplanes, {d_pt} points; "
       f"gliders {g_ac} of {len(gliders)} ({g_pt} of {g_all} points, gamma fixed at 0).")
+    compared = [r for r in rows if r.get("forces", {}).get("states")]
+    within = [r for r in compared if r["forces"]["max_relative"] <= 1e-6]
+    full = [r["name"] for r in within if r["forces"]["states"] >= 200]
+    part = [f"{r['name']} ({r['forces']['states']})" for r in within
+            if r["forces"]["states"] < 200]
+    above = [f"{r['name']} ({r['forces']['max_relative']:.1e})" for r in compared
+             if r["forces"]["max_relative"] > 1e-6]
+    w(f"- Forces match (flightsim's loads at JSBSim's states, within 1e-6 of the force scale): "
+      f"{len(within)} of the {len(compared)} airplanes compared; at all 200 states "
+      f"{len(full)} ({', '.join(full) or 'none'}); at fewer (the states compared) "
+      f"{', '.join(part) or 'none'}; above 1e-6: {', '.join(above) or 'none'} (causes in "
+      f"[Forces above 1e-6](#forces-above-1e-6)); {len(rows) - len(compared)} not compared "
+      "(the reasons below the table).")
     fs_run = [r for r in rows if r.get("trim") and any(
         p.get("flightsim", {}).get("trimmed") for p in r["trim"]["points"])]
     w(f"- flightsim trims at one speed or more: {len(fs_run)} of {len(rows)}"
@@ -309,6 +322,17 @@ def render(rows, fleet, meta):
         for text, names in groups.items():
             w(f"- {', '.join(names)}: {text}")
         w("")
+    w("## Forces above 1e-6")
+    w("")
+    w("What each difference comes from, as far as it was traced (JSBSim 1.3.3 measured at the "
+      "states named; the harness's `forces` document has every state):")
+    w("")
+    for r in rows:
+        f = r.get("forces", {})
+        if f.get("states") and f["max_relative"] > 1e-6:
+            w(f"- **{r['name']}** ({f['max_relative']:.1e}): "
+              f"{FORCE_CAUSES.get(r['name'], 'not traced yet.')}")
+    w("")
     # ---- trims side by side
     w("## Trims side by side")
     w("")
@@ -383,6 +407,48 @@ def render(rows, fleet, meta):
     return "\n".join(L) + "\n"
 
 
+# Why an airplane's loads part from JSBSim's by more than 1e-6 of the force scale: what was
+# measured and what is suspected (the render's section "Forces above 1e-6").
+FORCE_CAUSES = {
+    "787-8": "aerodynamic X. Its FCS writes `fcs/elevator-pos-norm` as an `aerosurface_scale` "
+    "of `fcs/elevator-pos-rad` from −1..1 to −1..1, the identity (JSBSim at state 90: −0.337 "
+    "for −0.337 rad), which a drag term reads; flightsim supplies every `-norm` as the position "
+    "over its travel (0.35 rad: −0.962). Fix: evaluate the file's component where it writes a "
+    "`-norm` from the `-rad` (not done: the T38 writes its `-norm` from the command chain, which "
+    "flightsim does not have).",
+    "T38": "aerodynamic M. Its FCS writes only the `-norm` positions (`fcs/elevator-pos-norm` "
+    "from the pitch command, scheduled on Mach), never `-rad`: JSBSim's "
+    "`fcs/elevator-pos-rad` and `mag-elevator-pos-rad` stay 0 (state 137: 0.0 at a `-norm` of "
+    "−0.982), so the harness gives flightsim an elevator of 0, whose `-norm` is 0. flightsim "
+    "would need its surfaces defined by a `-norm` for such a file. 95 further states have the "
+    "throttle position beyond 1 (its FCS scales the throttle to 1.5 for the afterburner).",
+    "c182": "propulsive X, a variable-pitch propeller (`prop_81in2v`: minpitch 17, maxpitch "
+    "31.8, minrpm/maxrpm; JSBSim's `constant-speed-mode` 1). With the advance at 0 the governor "
+    "asks for the minimum rpm and moves the pitch by −ΔRPM × 0.5 s per step of "
+    "FGPropulsion::GetSteadyState to a stop, so JSBSim's steady state depends on the pitch and "
+    "rpm the previous state left (not a function of the state). flightsim's balance at the "
+    "pitch stop differs; the cause on flightsim's side is not established.",
+    "pa28": "propulsive X, a variable-pitch propeller (`propC8v`, 11–27°, as the c182's): "
+    "state 75 set alone in JSBSim gives 2366 rpm and 503 lbf (blade angle 27°), within the "
+    "fleet's sequence of states 1581 rpm and −4 lbf; flightsim 1329 N. JSBSim's answer depends "
+    "on the history of the governor's pitch; not traced further.",
+    "B17": "propulsive X, four governed propellers: as the c182 (the governor's pitch carried "
+    "from state to state; 104 of 200 states never settle at all).",
+    "L17": "propulsive X, the fixed-pitch `prop_75in2f` with CT_MACH and CP_MACH (state 168: "
+    "3196 rpm in JSBSim, 1325 N against flightsim's 987 N). Suspected: the engine and propeller power balance "
+    "at more than one rpm there, and JSBSim's rpm (from where the previous state left it) "
+    "settles on another than flightsim's (from twice the idle rpm). The same propeller on the "
+    "c172x at −500 ft (tools/tests: where its automatic mixture is 1) gives 11 of 12 states "
+    "equal to 1e-11 and one at 2567 rpm and 218 hp in JSBSim where flightsim's thrust is 2.4 "
+    "times larger.",
+    "dr1": "propulsive M, 2.0e-6 (c172r 7.0e-7, below the bar): the propeller's rpm. JSBSim's "
+    "FGPropulsion::GetSteadyState stops when the thrust changes by under 1e-4 lbf over 120 "
+    "steps of 0.5 s, not at the exact balance flightsim solves; the gyroscopic and torque "
+    "moments follow the rpm (measured 1.5e-4 relative in M at state 168). Suspected, not "
+    "proven: JSBSim's convergence, not a modelling difference.",
+}
+
+
 METHOD = """## How each number is obtained
 
 - **Fleet.** `tools/jsbsim_compare.py fleet`: from the files alone (`jsbsim_compare/fleet.py`
@@ -435,11 +501,20 @@ METHOD = """## How each number is obtained
   positions as flightsim's controls: elevator and rudder as JSBSim has them, every engine's
   throttle (`fcs/throttle-pos-norm[0]`), and one aileron. flightsim's reader takes left =
   −aileron, right = +aileron, so where the aerodynamics reads only the left (or only the right)
-  aileron position, the aileron is −left (or right); where it reads both, or a property the
-  FCS makes of both (the c172x's `fcs/effective-aileron-pos`), (right − left)/2, and a state
-  whose two positions are not antisymmetric (a differential aileron's unequal travel up and
-  down) is one flightsim's controls cannot set: it is left out and counted, as are states whose
-  engines' throttles differ. The aircraft is loaded as the file gives it (its tanks' contents,
+  aileron position, the aileron is −left (or right); where it reads both, (right − left)/2,
+  and a state whose two positions are not antisymmetric (a differential aileron's unequal
+  travel up and down) is one flightsim's controls cannot set: it is left out and counted.
+  Where it reads neither but a property the FCS makes of them (the c172x's
+  `fcs/effective-aileron-pos` = (left − right)/2), (right − left)/2 too, exact where the FCS
+  reads only their difference; such states are compared whatever their positions. Also left
+  out and counted: states whose engines' throttles differ or whose throttle position is beyond
+  1 (an FCS that scales it for an afterburner), whose mixture position is not 1 (an FCS's
+  automatic mixture control; flightsim's mixture is 1), where an engine stopped in JSBSim (a
+  piston engine at mixture 1 above its ceiling: flightsim refuses those loads with a
+  `NoSolutionError` rather than give a windmilling thrust), and piston airplanes at Mach 1 or
+  more (beyond flightsim's inlet model). Every state starts its engines afresh
+  (`propulsion/set-running` = −1, then the commands again), so an engine one state stopped
+  does not stay stopped at the next. The aircraft is loaded as the file gives it (its tanks' contents,
   flaps 0, retractable gear up), as the states were set in JSBSim.
 - **Trims.** `trim AIRCRAFT`: per speed a fresh model, an initial-condition file (5,000 ft, the
   KCAS, gamma 0, heading north, `<running>-1`), mixture 1, magnetos 3, `run_ic()`, then
