@@ -546,6 +546,24 @@ class Reader {
     return norm && producers_.count(n.property) == 0;
   }
 
+  // A surface's -norm position that a component of the file's flight controls makes from the
+  // same surface's -rad position (the 787-8's aerosurface_scale of fcs/elevator-pos-rad): that
+  // component gives it, as in JSBSim, not flightsim's position over its travel.
+  bool NormFromRad(const NamedQuantity& n) const {
+    static constexpr std::pair<Q, const char*> kRad[] = {
+        {Q::kElevatorNorm, "fcs/elevator-pos-rad"},
+        {Q::kLeftAileronNorm, "fcs/left-aileron-pos-rad"},
+        {Q::kRightAileronNorm, "fcs/right-aileron-pos-rad"},
+        {Q::kRudderNorm, "fcs/rudder-pos-rad"}};
+    const auto it = producers_.find(n.property);
+    if (it == producers_.end()) return false;
+    const Element* input = it->second->Child("input");
+    if (input == nullptr) return false;
+    for (const auto& [q, rad] : kRad)
+      if (q == n.quantity) return jsbsim::CanonicalProperty(xml::Trim(input->text)) == rad;
+    return false;
+  }
+
   void ReadAerodynamics(Aircraft& ac) {
     const Element& aero = RequiredChild(file_, *root_, "aerodynamics");
     if (aero.Attribute("file") != nullptr)
@@ -556,7 +574,8 @@ class Reader {
       inputs.emplace_back(compiler.Input(p), q);
     };
     for (const NamedQuantity& n : kQuantities)
-      if (IsSurface(n.quantity) && !UnwrittenNorm(n)) input(n.property, n.quantity);
+      if (IsSurface(n.quantity) && !UnwrittenNorm(n) && !NormFromRad(n))
+        input(n.property, n.quantity);
     for (const auto& [p, v] : Constants(ac)) compiler.Constant(p, v);
     // Definitions: the aerodynamics' own functions, the systems' functions and components.
     for (const Element* f : Children(aero, "function"))

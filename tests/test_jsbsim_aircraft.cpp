@@ -297,7 +297,8 @@ TEST(JsbsimAircraft, FixedGearIsDownRetractableGearFollowsGearDown) {
 // (FGFCS::SetDePos sets -norm only from a component's -norm output): the SGS's pitch table of
 // fcs/elevator-pos-norm reads 0 whatever the elevator (JSBSim 1.3.3 measured: 0.0 at an
 // elevator of -0.48 rad), so its loads do not depend on the elevator through it; the 787-8's
-// FCS writes its -norm (an aerosurface_scale of the -rad), which stays an input.
+// FCS writes its -norm (an aerosurface_scale of the -rad), which its component gives (checked
+// against JSBSim in tools/tests/test_jsbsim_compare.py).
 TEST(JsbsimAircraft, UnwrittenNormPositionIsZero) {
   REQUIRE_JSBSIM(root);
   const LoadedAircraft sgs = LoadAircraft(AircraftFile(root, "SGS"));

@@ -410,15 +410,10 @@ def render(rows, fleet, meta):
 # Why an airplane's loads part from JSBSim's by more than 1e-6 of the force scale: what was
 # measured and what is suspected (the render's section "Forces above 1e-6").
 FORCE_CAUSES = {
-    "787-8": "aerodynamic X. Its FCS writes `fcs/elevator-pos-norm` as an `aerosurface_scale` "
-    "of `fcs/elevator-pos-rad` from −1..1 to −1..1, the identity (JSBSim at state 90: −0.337 "
-    "for −0.337 rad), which a drag term reads; flightsim supplies every `-norm` as the position "
-    "over its travel (0.35 rad: −0.962). Fix: evaluate the file's component where it writes a "
-    "`-norm` from the `-rad` (not done: the T38 writes its `-norm` from the command chain, which "
-    "flightsim does not have).",
     "T38": "aerodynamic M. Its FCS writes only the `-norm` positions (`fcs/elevator-pos-norm` "
-    "from the pitch command, scheduled on Mach), never `-rad`: JSBSim's "
-    "`fcs/elevator-pos-rad` and `mag-elevator-pos-rad` stay 0 (state 137: 0.0 at a `-norm` of "
+    "from the pitch command, scheduled on Mach), never `-rad` (where a file "
+    "writes a `-norm` from the `-rad`, as the 787-8 does, flightsim evaluates that component): "
+    "JSBSim's `fcs/elevator-pos-rad` and `mag-elevator-pos-rad` stay 0 (state 137: 0.0 at a `-norm` of "
     "−0.982), so the harness gives flightsim an elevator of 0, whose `-norm` is 0. flightsim "
     "would need its surfaces defined by a `-norm` for such a file. 95 further states have the "
     "throttle position beyond 1 (its FCS scales the throttle to 1.5 for the afterburner).",

@@ -311,7 +311,8 @@ LOADS_TOL = 1e-9
 @pytest.mark.parametrize("name, altitude_ft, parts", [
     ("c172x", -500.0, ("aero",)), ("737", None, ("aero", "prop")),
     ("XB-70", None, ("aero", "prop")), ("sgs233", None, ("aero",)), ("SGS", None, ("aero",)),
-    ("F80C", None, ("aero", "prop")), ("A4", None, ("aero", "prop"))])
+    ("F80C", None, ("aero", "prop")), ("A4", None, ("aero", "prop")),
+    ("787-8", None, ("aero", "prop"))])
 def test_flightsim_loads_equal_jsbsims(name, altitude_ft, parts):
     if not os.path.exists(FLIGHTSIM):
         pytest.skip(f"no flightsim binary at {FLIGHTSIM} (ctest sets FLIGHTSIM_EXE)")
