@@ -436,11 +436,13 @@ FORCE_CAUSES = {
     "c172x at −500 ft (tools/tests: where its automatic mixture is 1) gives 11 of 12 states "
     "equal to 1e-11 and one at 2567 rpm and 218 hp in JSBSim where flightsim's thrust is 2.4 "
     "times larger.",
-    "dr1": "propulsive M, 2.0e-6 (c172r 7.0e-7, below the bar): the propeller's rpm. JSBSim's "
-    "FGPropulsion::GetSteadyState stops when the thrust changes by under 1e-4 lbf over 120 "
-    "steps of 0.5 s, not at the exact balance flightsim solves; the gyroscopic and torque "
-    "moments follow the rpm (measured 1.5e-4 relative in M at state 168). Suspected, not "
-    "proven: JSBSim's convergence, not a modelling difference.",
+    "dr1": "propulsive M and N, 2.0e-6 (the c172r's 7.0e-7, below the bar, is the same): the "
+    "propeller's gyroscopic moment. FGPropeller::Calculate takes it as in.PQRi × H, with the "
+    "inertial body rates, which include the Earth's rotation (7.292e-5 rad/s); flightsim's "
+    "flat, non-rotating Earth takes the rates relative to the air. The dr1's rotary engine "
+    "gives a large H = Ixx Ω (14.79 slug ft² at 1031.6 rpm: 2166 N m s at state 168), so "
+    "Ω_earth sin θ H = 0.0727 N m in M, as measured (0.0726; forces and L equal to 1e-12). An "
+    "environment difference, not the model's.",
 }
 
 
