@@ -417,18 +417,21 @@ FORCE_CAUSES = {
     "−0.982), so the harness gives flightsim an elevator of 0, whose `-norm` is 0. flightsim "
     "would need its surfaces defined by a `-norm` for such a file. 95 further states have the "
     "throttle position beyond 1 (its FCS scales the throttle to 1.5 for the afterburner).",
-    "c182": "propulsive X, a variable-pitch propeller (`prop_81in2v`: minpitch 17, maxpitch "
-    "31.8, minrpm/maxrpm; JSBSim's `constant-speed-mode` 1). With the advance at 0 the governor "
-    "asks for the minimum rpm and moves the pitch by −ΔRPM × 0.5 s per step of "
-    "FGPropulsion::GetSteadyState to a stop, so JSBSim's steady state depends on the pitch and "
-    "rpm the previous state left (not a function of the state). flightsim's balance at the "
-    "pitch stop differs; the cause on flightsim's side is not established.",
-    "pa28": "propulsive X, a variable-pitch propeller (`propC8v`, 11–27°, as the c182's): "
-    "state 75 set alone in JSBSim gives 2366 rpm and 503 lbf (blade angle 27°), within the "
-    "fleet's sequence of states 1581 rpm and −4 lbf; flightsim 1329 N. JSBSim's answer depends "
-    "on the history of the governor's pitch; not traced further.",
-    "B17": "propulsive X, four governed propellers: as the c182 (the governor's pitch carried "
-    "from state to state; 104 of 200 states never settle at all).",
+    "c182": "propulsive X, a governed propeller (`prop_81in2v`: minpitch 17, maxpitch 31.8, "
+    "minrpm/maxrpm, so constant speed, JSBSim's `constant-speed-mode` 1), its lever "
+    "(`fcs/advance-cmd-norm`) at 1 in both, governing to the maximum rpm. JSBSim's governor "
+    "moves the pitch by −ΔRPM × Δt per step (FGPropeller::GetPowerRequired), and "
+    "FGPropulsion::GetSteadyState steps Δt = 0.5 s: any rpm error over a few rpm sends the "
+    "pitch from one stop to the other, so its steady state is where that bang-bang stops, "
+    "which depends on the rpm and pitch the previous state left (state 61: 1278 rpm and −8 N "
+    "in JSBSim, flightsim governing to 2400 rpm, 1033 N). A JSBSim limitation, suspected from "
+    "its source and these numbers; flightsim's governed balance is not in question here.",
+    "pa28": "propulsive X, a governed propeller (`propC8v`, 11–27°, 700–2700 rpm) as the "
+    "c182's: state 76 in JSBSim 604 rpm and −2 N against flightsim's 1265 N governing to "
+    "2700 rpm; 175 of its 200 states have the engine stopped in JSBSim, the governor's "
+    "coarse stop at low rpm.",
+    "B17": "propulsive X, four governed propellers, as the c182 (about half its states never "
+    "settle at all).",
     "L17": "propulsive X, the fixed-pitch `prop_75in2f` with CT_MACH and CP_MACH (state 168: "
     "3196 rpm in JSBSim, 1325 N against flightsim's 987 N). Suspected: the engine and propeller power balance "
     "at more than one rpm there, and JSBSim's rpm (from where the previous state left it) "
@@ -463,8 +466,9 @@ METHOD = """## How each number is obtained
 - **Setting a state.** The IC properties (`ic/h-sl-ft`, `ic/vc-kts` or `ic/mach`,
   `ic/alpha-rad`, `ic/beta-rad`, `ic/p|q|r-rad_sec`; latitude, longitude, heading, bank 0) and
   the pilot's commands (`fcs/elevator-cmd-norm`, `fcs/aileron-cmd-norm`, `fcs/rudder-cmd-norm`,
-  `fcs/throttle-cmd-norm[i]`, mixture 1) are set, with trim status on (FGKinemat::Run and the
-  actuators reach their command in one frame) and `forces/hold-down = 1`. `run_ic()`
+  `fcs/throttle-cmd-norm[i]`, mixture 1, a governed propeller's `fcs/advance-cmd-norm[i]` 1
+  as flightsim's lever) are set, with trim status on (FGKinemat::Run and the actuators reach
+  their command in one frame) and `forces/hold-down = 1`. `run_ic()`
   (FGFDMExec::RunIC: every model run twice at dt = 0) is repeated, each followed by
   FGPropulsion::GetSteadyState and one more `run_ic()` (the aerodynamics again with the steady
   engines), until loads and positions change by less than 1e-13 of qbar S between passes; the

@@ -178,6 +178,9 @@ class StateSetter:
         for i in range(m.n_engines):
             m.set(f"fcs/throttle-cmd-norm[{i}]", throttle)
             m.set(f"fcs/mixture-cmd-norm[{i}]", 1.0)
+            # a governed propeller's lever at its maximum rpm, as flightsim's
+            # (Propeller::advance 1; JSBSim's default 0 governs to the minimum rpm)
+            m.set(f"fcs/advance-cmd-norm[{i}]", 1.0)
 
     def settle(self):
         """run_ic() + steady engines until the loads and positions are a fixed point; returns
