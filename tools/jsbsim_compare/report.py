@@ -420,16 +420,16 @@ FORCE_CAUSES = {
     "c182": "propulsive X, a governed propeller (`prop_81in2v`: minpitch 17, maxpitch 31.8, "
     "minrpm/maxrpm, so constant speed, JSBSim's `constant-speed-mode` 1), its lever "
     "(`fcs/advance-cmd-norm`) at 1 in both, governing to the maximum rpm. JSBSim's governor "
-    "moves the pitch by −ΔRPM × Δt per step (FGPropeller::GetPowerRequired), and "
-    "FGPropulsion::GetSteadyState steps Δt = 0.5 s: any rpm error over a few rpm sends the "
-    "pitch from one stop to the other, so its steady state is where that bang-bang stops, "
-    "which depends on the rpm and pitch the previous state left (state 61: 1278 rpm and −8 N "
-    "in JSBSim, flightsim governing to 2400 rpm, 1033 N). A JSBSim limitation, suspected from "
-    "its source and these numbers; flightsim's governed balance is not in question here.",
+    "integrates the pitch (Pitch −= ΔRPM Δt, FGPropeller::GetPowerRequired) inside "
+    "FGPropulsion::GetSteadyState, which stops once the thrust changes by under 1e-4 lbf for "
+    "120 iterations (or after 6000), and the pitch is never reset between states: its answer "
+    "depends on the rpm and pitch the previous state left (state 61: 1278 rpm and −8 N "
+    "in JSBSim, flightsim governing to 2400 rpm, 1033 N). Suspected from JSBSim's source and "
+    "these numbers, not proven (resetting the pitch per state was not tried).",
     "pa28": "propulsive X, a governed propeller (`propC8v`, 11–27°, 700–2700 rpm) as the "
     "c182's: state 76 in JSBSim 604 rpm and −2 N against flightsim's 1265 N governing to "
-    "2700 rpm; 175 of its 200 states have the engine stopped in JSBSim, the governor's "
-    "coarse stop at low rpm.",
+    "2700 rpm; 175 of its 200 states have the engine stopped in JSBSim (suspected: the pitch at its "
+    "coarse stop, the rpm below FGPiston's 80 % of idle).",
     "B17": "propulsive X, four governed propellers, as the c182 (about half its states never "
     "settle at all).",
     "L17": "propulsive X, the fixed-pitch `prop_75in2f` with CT_MACH and CP_MACH (state 168: "
