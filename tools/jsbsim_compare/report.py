@@ -423,28 +423,28 @@ FORCE_CAUSES = {
     "integrates the pitch (Pitch −= ΔRPM Δt, FGPropeller::GetPowerRequired) inside "
     "FGPropulsion::GetSteadyState, which stops once the thrust changes by under 1e-4 lbf for "
     "120 iterations (or after 6000), and the pitch is never reset between states: its answer "
-    "depends on the rpm and pitch the previous state left (state 61: 1278 rpm and −8 N "
-    "in JSBSim, flightsim governing to 2400 rpm, 1033 N). Suspected from JSBSim's source and "
+    "depends on the rpm and pitch the previous state left (state 113: 1343 rpm and 783 N "
+    "in JSBSim, flightsim governing to 2400 rpm, 1925 N). Suspected from JSBSim's source and "
     "these numbers, not proven (resetting the pitch per state was not tried).",
     "pa28": "propulsive X, a governed propeller (`propC8v`, 11–27°, 700–2700 rpm) as the "
-    "c182's: state 76 in JSBSim 604 rpm and −2 N against flightsim's 1265 N governing to "
-    "2700 rpm; 175 of its 200 states have the engine stopped in JSBSim (suspected: the pitch at its "
+    "c182's: state 172 in JSBSim 2628 rpm and 1741 N against flightsim's 2049 N governing to "
+    "2700 rpm; 139 of its 200 states have the engine stopped in JSBSim (suspected: the pitch at its "
     "coarse stop, the rpm below FGPiston's 80 % of idle).",
-    "B17": "propulsive X, four governed propellers, as the c182 (about half its states never "
-    "settle at all).",
-    "L17": "propulsive X, the fixed-pitch `prop_75in2f` with CT_MACH and CP_MACH (state 168: "
-    "3196 rpm in JSBSim, 1325 N against flightsim's 987 N). Suspected: the engine and propeller power balance "
+    "B17": "propulsive X, four governed propellers, as the c182.",
+    "L17": "propulsive X, the fixed-pitch `prop_75in2f` with CT_MACH and CP_MACH (state 87: "
+    "2736 rpm and −46 N in JSBSim at throttle 0.92, against flightsim's 689 N). Suspected: the engine and propeller power balance "
     "at more than one rpm there, and JSBSim's rpm (from where the previous state left it) "
     "settles on another than flightsim's (from twice the idle rpm). The same propeller on the "
     "c172x at −500 ft (tools/tests: where its automatic mixture is 1) gives 11 of 12 states "
     "equal to 1e-11 and one at 2567 rpm and 218 hp in JSBSim where flightsim's thrust is 2.4 "
     "times larger.",
-    "dr1": "propulsive M and N, 2.0e-6 (the c172r's 7.0e-7, below the bar, is the same): the "
+    "dr1": "propulsive M and N (the c172r's smaller difference, below the bar, is the same): the "
     "propeller's gyroscopic moment. FGPropeller::Calculate takes it as in.PQRi × H, with the "
     "inertial body rates, which include the Earth's rotation (7.292e-5 rad/s); flightsim's "
     "flat, non-rotating Earth takes the rates relative to the air. The dr1's rotary engine "
-    "gives a large H = Ixx Ω (14.79 slug ft² at 1031.6 rpm: 2166 N m s at state 168), so "
-    "Ω_earth sin θ H = 0.0727 N m in M, as measured (0.0726; forces and L equal to 1e-12). An "
+    "gives a large H = Ixx Ω (14.79 slug ft² at 711.3 rpm: 1494 N m s at state 185, θ = α = 0.503), "
+    "so Ω_earth sin θ H = 0.05253 N m in M, as measured (0.05247; forces and L equal to "
+    "1e-12). An "
     "environment difference, not the model's.",
 }
 

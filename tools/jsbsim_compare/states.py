@@ -31,7 +31,7 @@ import math
 import numpy as np
 
 from . import units as U
-from .model import Model, table_ranges
+from .model import Model, engine_files, table_ranges
 
 LOAD_PROPS = {
     "aero": ("forces/fbx-aero-lbs", "forces/fby-aero-lbs", "forces/fbz-aero-lbs",
@@ -51,6 +51,9 @@ DEFAULTS = {
     "q_hat": (-0.03, 0.03),  # q c / (2 V)
     "r_hat": (-0.1, 0.1),  # r b / (2 V)
 }
+# Where a piston engine at mixture 1 runs (sampling_ranges).
+PISTON_CEILING_FT = 9000.0
+PISTON_MACH = 0.9
 # The union of the breakpoint ranges of every aerodynamic table reading the variable, capped to
 # flight-like values (a 737 table of beta runs to 90 deg; states are drawn where airplanes fly).
 CAPS = {"alpha_deg": (-15.0, 30.0), "beta_deg": (-20.0, 20.0), "mach": (0.05, 2.5)}
@@ -105,6 +108,15 @@ def sampling_ranges(xml_path):
     if "mach" not in out:
         out["kcas"] = {"range": list(DEFAULTS["kcas"]), "from": "default"}
     out["altitude_ft"] = {"range": list(DEFAULTS["altitude_ft"]), "from": "default"}
+    if any(kind == "piston_engine" for kind, _ in engine_files(xml_path)):
+        # at mixture 1 a piston engine is richer than FGPiston's MIXTURE table above about
+        # 9,500 ft and stops (docs/jsbsim.md); its inlet model ends below Mach 1 (flightsim's)
+        out["altitude_ft"] = {"range": [DEFAULTS["altitude_ft"][0], PISTON_CEILING_FT],
+                              "from": f"default, capped at {PISTON_CEILING_FT:g} ft for a "
+                              "piston engine at mixture 1"}
+        if "mach" in out and out["mach"]["range"][1] > PISTON_MACH:
+            out["mach"]["range"][1] = PISTON_MACH
+            out["mach"]["from"] += f", capped at {PISTON_MACH:g} for a piston engine"
     for k in ("p_hat", "q_hat", "r_hat"):
         out[k] = {"range": list(DEFAULTS[k]), "from": "default"}
     for k in ("elevator_cmd", "aileron_cmd", "rudder_cmd"):
