@@ -456,7 +456,8 @@ METHOD = """## How each number is obtained
   aerodynamics that read no elevator angle multirotor, rocket vehicle, paraglider or
   ballistic; rocket engines only rocket plane; no engine glider; the rest airplanes.
 - **States.** `forces AIRCRAFT --states N --seed S`: N states drawn uniformly (NumPy PCG64 from
-  the seed) in: altitude 1,000–20,000 ft; alpha and beta in the union of the breakpoint ranges
+  the seed) in: altitude 1,000–20,000 ft (1,000–9,000 ft and Mach at most 0.9 with a piston
+  engine, which at mixture 1 stops above about 9,500 ft); alpha and beta in the union of the breakpoint ranges
   of the model's aerodynamic tables of `aero/alpha-rad|deg` (beta: `aero/beta-rad|deg`,
   `aero/mag-beta-rad`), capped to −15..30° and −20..20° (defaults −5..15°, −8..8° where no table
   reads them); Mach in the range of its `velocities/mach` tables (capped to 0.05..2.5), else 50–
