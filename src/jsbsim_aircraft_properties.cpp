@@ -96,7 +96,11 @@ std::vector<std::pair<std::string, double>> Reader::Constants(const Aircraft& ac
   const double Sh = htail_area_ / ft2, lh = htail_arm_ / ft, Sv = vtail_area_ / ft2,
                lv = vtail_arm_ / ft;
   const Interval flaps = Reach("fcs/flap-pos-deg");
-  const double gear = options_.gear_down ? 1.0 : 0.0;
+  // The gear lever: down with `gear_down`. Its position moves only where the file's FCS
+  // makes gear/gear-pos-norm (a retractable gear's channel); else it stays at FGFCS's
+  // default, down (FGFCS::FGFCS: GearCmd = GearPos = 1), as a fixed gear is.
+  const double gear_cmd = options_.gear_down ? 1.0 : 0.0;
+  const double gear = producers_.count("gear/gear-pos-norm") != 0 ? gear_cmd : 1.0;
   return {
       {"metrics/Sw-sqft", Sw},
       {"metrics/bw-ft", bw},
@@ -122,7 +126,7 @@ std::vector<std::pair<std::string, double>> Reader::Constants(const Aircraft& ac
       {"fcs/spoiler-pos-norm", options_.spoilers},
       {"fcs/spoiler-cmd-norm", options_.spoilers},
       {"gear/gear-pos-norm", gear},
-      {"gear/gear-cmd-norm", gear},
+      {"gear/gear-cmd-norm", gear_cmd},
   };
 }
 
@@ -132,11 +136,43 @@ const Element* Reader::Declared(const std::string& p) const {
   return nullptr;
 }
 
-// Before the definitions: the surfaces' positions (always flightsim's) and the constants.
+// A surface's -norm position that no component of the file's flight controls writes: JSBSim
+// sets each form of a surface's position only from the component whose output it is
+// (FGFCS::SetDePos, SetDaLPos, ...: a -rad output sets -rad, -deg and mag-, a -norm output
+// only -norm), so such a -norm stays at its initial 0 (the SGS reads fcs/elevator-pos-norm
+// that way).
+bool Reader::UnwrittenNorm(const std::string& property, Q quantity) const {
+  const bool norm = quantity == Q::kElevatorNorm || quantity == Q::kLeftAileronNorm ||
+                    quantity == Q::kRightAileronNorm || quantity == Q::kRudderNorm;
+  return norm && producers_.count(property) == 0;
+}
+
+// A surface's -norm position that a component of the file's flight controls makes from the
+// same surface's -rad position (the 787-8's aerosurface_scale of fcs/elevator-pos-rad): that
+// component gives it, as in JSBSim, not flightsim's position over its travel.
+bool Reader::NormFromRad(const std::string& property, Q quantity) const {
+  static constexpr std::pair<Q, const char*> kRad[] = {
+      {Q::kElevatorNorm, "fcs/elevator-pos-rad"},
+      {Q::kLeftAileronNorm, "fcs/left-aileron-pos-rad"},
+      {Q::kRightAileronNorm, "fcs/right-aileron-pos-rad"},
+      {Q::kRudderNorm, "fcs/rudder-pos-rad"}};
+  const auto it = producers_.find(property);
+  if (it == producers_.end()) return false;
+  const Element* input = it->second->Child("input");
+  if (input == nullptr) return false;
+  for (const auto& [q, rad] : kRad)
+    if (q == quantity) return jsbsim::CanonicalProperty(xml::Trim(input->text)) == rad;
+  return false;
+}
+
+// Before the definitions: the surfaces' positions (flightsim's, but for the -norm positions
+// above) and the constants.
 void Reader::SupplyProperties(const Aircraft& ac, jsbsim::ProgramCompiler& compiler,
                               ProgramInputs& inputs) const {
   for (const NamedQuantity& n : kQuantities)
-    if (IsSurface(n.quantity)) Supply(compiler, inputs, n.property, n.quantity);
+    if (IsSurface(n.quantity) && !UnwrittenNorm(n.property, n.quantity) &&
+        !NormFromRad(n.property, n.quantity))
+      Supply(compiler, inputs, n.property, n.quantity);
   for (const auto& [p, v] : Constants(ac)) compiler.Constant(p, v);
 }
 
@@ -150,7 +186,13 @@ void Reader::BindUnresolved(jsbsim::ProgramCompiler& compiler,
     if (const auto it = refused.find(p); it != refused.end()) throw InputError(it->second);
     bool bound = false;
     for (const NamedQuantity& n : kQuantities)
-      if (p == n.property) {
+      if (p == n.property && UnwrittenNorm(n.property, n.quantity)) {
+        compiler.Constant(p, 0.0);
+        warnings_.push_back(file_ + ": the aerodynamics reads " + p +
+                            ", which nothing in the file's flight controls writes; it is 0, as "
+                            "in JSBSim");
+        bound = true;
+      } else if (p == n.property) {
         Supply(compiler, inputs, p, n.quantity);
         bound = true;
       }

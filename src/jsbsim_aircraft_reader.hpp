@@ -73,6 +73,8 @@ class Reader {
   void BindUnresolved(jsbsim::ProgramCompiler& compiler,
                       const std::map<std::string, std::string>& refused, ProgramInputs& inputs);
   const Element* Declared(const std::string& p) const;
+  bool UnwrittenNorm(const std::string& property, Q quantity) const;
+  bool NormFromRad(const std::string& property, Q quantity) const;
 
   // The aerodynamics' axes and terms (src/jsbsim_aircraft_aero.cpp).
   void ReadAerodynamics(Aircraft& ac);

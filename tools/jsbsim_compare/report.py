@@ -95,7 +95,8 @@ def run_aircraft(name, cls, a, forces_docs=None):
         res["readback"] = readback_errors(fdoc)
         res["defaulted"] = fdoc.get("defaulted", {}).get("properties", [])
         fs, msg = flightsim_side.loads(a.flightsim, m.xml, fdoc)
-        res["forces"] = flightsim_side.compare(fdoc, fs) if fs else {"not_run": msg}
+        res["forces"] = (flightsim_side.compare(fdoc, fs, flightsim_side.aileron_source(m.xml))
+                         if fs is not None else {"not_run": msg})
     except Exception as e:
         res["states"] = 0
         res["forces_error"] = f"{type(e).__name__}: {e}"
@@ -210,6 +211,19 @@ def render(rows, fleet, meta):
       "`../shared/reference/jsbsim-fleet.md` measured 25 of 42, 96 of 378); with the "
       f"FlightGear-only properties some models read set to 0, {d_ac} airplanes, {d_pt} points; "
       f"gliders {g_ac} of {len(gliders)} ({g_pt} of {g_all} points, gamma fixed at 0).")
+    compared = [r for r in rows if r.get("forces", {}).get("states")]
+    within = [r for r in compared if r["forces"]["max_relative"] <= 1e-6]
+    full = [r["name"] for r in within if r["forces"]["states"] >= 200]
+    part = [f"{r['name']} ({r['forces']['states']})" for r in within
+            if r["forces"]["states"] < 200]
+    above = [f"{r['name']} ({r['forces']['max_relative']:.1e})" for r in compared
+             if r["forces"]["max_relative"] > 1e-6]
+    w(f"- Forces match (flightsim's loads at JSBSim's states, within 1e-6 of the force scale): "
+      f"{len(within)} of the {len(compared)} airplanes compared; at all 200 states "
+      f"{len(full)} ({', '.join(full) or 'none'}); at fewer (the states compared) "
+      f"{', '.join(part) or 'none'}; above 1e-6: {', '.join(above) or 'none'} (causes in "
+      f"[Forces above 1e-6](#forces-above-1e-6)); {len(rows) - len(compared)} not compared "
+      "(the reasons below the table).")
     fs_run = [r for r in rows if r.get("trim") and any(
         p.get("flightsim", {}).get("trimmed") for p in r["trim"]["points"])]
     w(f"- flightsim trims at one speed or more: {len(fs_run)} of {len(rows)}"
@@ -234,8 +248,8 @@ def render(rows, fleet, meta):
     # ---- the table
     w("## Each airplane")
     w("")
-    w("| aircraft | class | loads in JSBSim | states set (settled) | forces match (largest difference / "
-      "force scale) | JSBSim trims (of 9) | flightsim trims (of 9) | modes at cruise (Level) |")
+    w("| aircraft | class | loads in JSBSim | states set (settled) | forces match (largest difference / force "
+      "scale, at N states compared) | JSBSim trims (of 9) | flightsim trims (of 9) | modes at cruise (Level) |")
     w("|---|---|---|---|---|---|---|---|")
     notes = []
     for r in rows:
@@ -249,7 +263,18 @@ def render(rows, fleet, meta):
             fm = "not run"
             notes.append((name, f"forces not compared: {f['not_run']}"))
         elif "max_relative" in f:
-            fm = _fmt_rel(f["max_relative"])
+            if f["states"] == 0:
+                fm = "none comparable"
+            else:
+                fm = f"{_fmt_rel(f['max_relative'])} at {f['states']}"
+            if f["max_relative"] > 1e-6:
+                part, comp = max(((p, c) for p in ("aero", "prop")
+                                  for c in f[p]["max_relative"]),
+                                 key=lambda pc: f[pc[0]]["max_relative"][pc[1]])
+                fm += f" ({part} {comp})"
+            for why, n in (f.get("left_out") or {}).items():
+                notes.append((name, f"{n} settled states left out of the forces comparison: "
+                              f"{why} (see the method)"))
         else:
             fm = "not run"
             notes.append((name, r.get("forces_error")))
@@ -297,6 +322,17 @@ def render(rows, fleet, meta):
         for text, names in groups.items():
             w(f"- {', '.join(names)}: {text}")
         w("")
+    w("## Forces above 1e-6")
+    w("")
+    w("What each difference comes from, as far as it was traced (JSBSim 1.3.3 measured at the "
+      "states named; the harness's `forces` document has every state):")
+    w("")
+    for r in rows:
+        f = r.get("forces", {})
+        if f.get("states") and f["max_relative"] > 1e-6:
+            w(f"- **{r['name']}** ({f['max_relative']:.1e}): "
+              f"{FORCE_CAUSES.get(r['name'], 'not traced yet.')}")
+    w("")
     # ---- trims side by side
     w("## Trims side by side")
     w("")
@@ -371,6 +407,48 @@ def render(rows, fleet, meta):
     return "\n".join(L) + "\n"
 
 
+# Why an airplane's loads part from JSBSim's by more than 1e-6 of the force scale: what was
+# measured and what is suspected (the render's section "Forces above 1e-6").
+FORCE_CAUSES = {
+    "T38": "aerodynamic M. Its FCS writes only the `-norm` positions (`fcs/elevator-pos-norm` "
+    "from the pitch command, scheduled on Mach), never `-rad` (where a file "
+    "writes a `-norm` from the `-rad`, as the 787-8 does, flightsim evaluates that component): "
+    "JSBSim's `fcs/elevator-pos-rad` and `mag-elevator-pos-rad` stay 0 (state 137: 0.0 at a `-norm` of "
+    "−0.982), so the harness gives flightsim an elevator of 0, whose `-norm` is 0. flightsim "
+    "would need its surfaces defined by a `-norm` for such a file. 95 further states have the "
+    "throttle position beyond 1 (its FCS scales the throttle to 1.5 for the afterburner).",
+    "c182": "propulsive X, a governed propeller (`prop_81in2v`: minpitch 17, maxpitch 31.8, "
+    "minrpm/maxrpm, so constant speed, JSBSim's `constant-speed-mode` 1), its lever "
+    "(`fcs/advance-cmd-norm`) at 1 in both, governing to the maximum rpm. JSBSim's governor "
+    "integrates the pitch (Pitch −= ΔRPM Δt, FGPropeller::GetPowerRequired) inside "
+    "FGPropulsion::GetSteadyState, which stops once the thrust changes by under 1e-4 lbf for "
+    "120 iterations (or after 6000), and the pitch is never reset between states: its answer "
+    "depends on the rpm and pitch the previous state left (state 113: 1343 rpm and 783 N "
+    "in JSBSim, flightsim governing to 2400 rpm, 1925 N). Suspected from JSBSim's source and "
+    "these numbers, not proven (resetting the pitch per state was not tried).",
+    "pa28": "propulsive X, a governed propeller (`propC8v`, 11–27°, 700–2700 rpm) as the "
+    "c182's: state 172 in JSBSim 2628 rpm and 1741 N against flightsim's 2049 N governing to "
+    "2700 rpm; 139 of its 200 states have the engine stopped in JSBSim (suspected: the pitch at its "
+    "coarse stop, the rpm below FGPiston's 80 % of idle).",
+    "B17": "propulsive X, four governed propellers, as the c182.",
+    "L17": "propulsive X, the fixed-pitch `prop_75in2f` with CT_MACH and CP_MACH (state 87: "
+    "2736 rpm and −46 N in JSBSim at throttle 0.92, against flightsim's 689 N). Suspected: the engine and propeller power balance "
+    "at more than one rpm there, and JSBSim's rpm (from where the previous state left it) "
+    "settles on another than flightsim's (from twice the idle rpm). The same propeller on the "
+    "c172x at −500 ft (tools/tests: where its automatic mixture is 1) gives 11 of 12 states "
+    "equal to 1e-11 and one at 2567 rpm and 218 hp in JSBSim where flightsim's thrust is 2.4 "
+    "times larger.",
+    "dr1": "propulsive M and N (the c172r's smaller difference, below the bar, is the same): the "
+    "propeller's gyroscopic moment. FGPropeller::Calculate takes it as in.PQRi × H, with the "
+    "inertial body rates, which include the Earth's rotation (7.292e-5 rad/s); flightsim's "
+    "flat, non-rotating Earth takes the rates relative to the air. The dr1's rotary engine "
+    "gives a large H = Ixx Ω (14.79 slug ft² at 711.3 rpm: 1494 N m s at state 185, θ = α = 0.503), "
+    "so Ω_earth sin θ H = 0.05253 N m in M, as measured (0.05247; forces and L equal to "
+    "1e-12). An "
+    "environment difference, not the model's.",
+}
+
+
 METHOD = """## How each number is obtained
 
 - **Fleet.** `tools/jsbsim_compare.py fleet`: from the files alone (`jsbsim_compare/fleet.py`
@@ -378,7 +456,8 @@ METHOD = """## How each number is obtained
   aerodynamics that read no elevator angle multirotor, rocket vehicle, paraglider or
   ballistic; rocket engines only rocket plane; no engine glider; the rest airplanes.
 - **States.** `forces AIRCRAFT --states N --seed S`: N states drawn uniformly (NumPy PCG64 from
-  the seed) in: altitude 1,000–20,000 ft; alpha and beta in the union of the breakpoint ranges
+  the seed) in: altitude 1,000–20,000 ft (1,000–9,000 ft and Mach at most 0.9 with a piston
+  engine, which at mixture 1 stops above about 9,500 ft); alpha and beta in the union of the breakpoint ranges
   of the model's aerodynamic tables of `aero/alpha-rad|deg` (beta: `aero/beta-rad|deg`,
   `aero/mag-beta-rad`), capped to −15..30° and −20..20° (defaults −5..15°, −8..8° where no table
   reads them); Mach in the range of its `velocities/mach` tables (capped to 0.05..2.5), else 50–
@@ -388,8 +467,9 @@ METHOD = """## How each number is obtained
 - **Setting a state.** The IC properties (`ic/h-sl-ft`, `ic/vc-kts` or `ic/mach`,
   `ic/alpha-rad`, `ic/beta-rad`, `ic/p|q|r-rad_sec`; latitude, longitude, heading, bank 0) and
   the pilot's commands (`fcs/elevator-cmd-norm`, `fcs/aileron-cmd-norm`, `fcs/rudder-cmd-norm`,
-  `fcs/throttle-cmd-norm[i]`, mixture 1) are set, with trim status on (FGKinemat::Run and the
-  actuators reach their command in one frame) and `forces/hold-down = 1`. `run_ic()`
+  `fcs/throttle-cmd-norm[i]`, mixture 1, a governed propeller's `fcs/advance-cmd-norm[i]` 1
+  as flightsim's lever) are set, with trim status on (FGKinemat::Run and the actuators reach
+  their command in one frame) and `forces/hold-down = 1`. `run_ic()`
   (FGFDMExec::RunIC: every model run twice at dt = 0) is repeated, each followed by
   FGPropulsion::GetSteadyState and one more `run_ic()` (the aerodynamics again with the steady
   engines), until loads and positions change by less than 1e-13 of qbar S between passes; the
@@ -412,7 +492,32 @@ METHOD = """## How each number is obtained
   thruster, moments about the CG, with a propeller's torque and gyroscopic moment), in N and
   N m. **Forces match** is the largest difference over the states and the six components,
   aerodynamic and propulsive apart, divided by the state's force scale: qbar S for X, Y, Z,
-  qbar S b for L and N, qbar S c̄ for M; the issue's bar is 1e-6.
+  qbar S b for L and N, qbar S c̄ for M; the issue's bar is 1e-6 (where it is passed, the cell
+  names the part and component).
+- **flightsim's loads.** `flightsim loads FILE.xml --states STATES.json --json`
+  (docs/cli/loads.md) at each settled state, with JSBSim's own air data, not flightsim's ISA:
+  the altitude (`position/h-sl-ft`), `atmosphere/density-altitude` (the engines' tables; results
+  recorded before the harness read it take the altitude, which JSBSim's standard day gives to
+  2e-11 ft), temperature, pressure, density, speed of sound, the body air velocity
+  `velocities/u|v|w-aero-fps`, the rates `velocities/p|q|r-aero-rad_sec`, alphadot 0, and the
+  positions as flightsim's controls: elevator and rudder as JSBSim has them, every engine's
+  throttle (`fcs/throttle-pos-norm[0]`), and one aileron. flightsim's reader takes left =
+  −aileron, right = +aileron, so where the aerodynamics reads only the left (or only the right)
+  aileron position, the aileron is −left (or right); where it reads both, (right − left)/2,
+  and a state whose two positions are not antisymmetric (a differential aileron's unequal
+  travel up and down) is one flightsim's controls cannot set: it is left out and counted.
+  Where it reads neither but a property the FCS makes of them (the c172x's
+  `fcs/effective-aileron-pos` = (left − right)/2), (right − left)/2 too, exact where the FCS
+  reads only their difference; such states are compared whatever their positions. Also left
+  out and counted: states whose engines' throttles differ or whose throttle position is beyond
+  1 (an FCS that scales it for an afterburner), whose mixture position is not 1 (an FCS's
+  automatic mixture control; flightsim's mixture is 1), where an engine stopped in JSBSim (a
+  piston engine at mixture 1 above its ceiling: flightsim refuses those loads with a
+  `NoSolutionError` rather than give a windmilling thrust), and piston airplanes at Mach 1 or
+  more (beyond flightsim's inlet model). Every state starts its engines afresh
+  (`propulsion/set-running` = −1, then the commands again), so an engine one state stopped
+  does not stay stopped at the next. The aircraft is loaded as the file gives it (its tanks' contents,
+  flaps 0, retractable gear up), as the states were set in JSBSim.
 - **Trims.** `trim AIRCRAFT`: per speed a fresh model, an initial-condition file (5,000 ft, the
   KCAS, gamma 0, heading north, `<running>-1`), mixture 1, magnetos 3, `run_ic()`, then
   `simulation/do_simple_trim = 1` (FGTrim, full). Reported: trimmed or not, alpha, theta,

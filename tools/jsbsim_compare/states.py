@@ -31,7 +31,7 @@ import math
 import numpy as np
 
 from . import units as U
-from .model import Model, table_ranges
+from .model import Model, engine_files, table_ranges
 
 LOAD_PROPS = {
     "aero": ("forces/fbx-aero-lbs", "forces/fby-aero-lbs", "forces/fbz-aero-lbs",
@@ -51,6 +51,9 @@ DEFAULTS = {
     "q_hat": (-0.03, 0.03),  # q c / (2 V)
     "r_hat": (-0.1, 0.1),  # r b / (2 V)
 }
+# Where a piston engine at mixture 1 runs (sampling_ranges).
+PISTON_CEILING_FT = 9000.0
+PISTON_MACH = 0.9
 # The union of the breakpoint ranges of every aerodynamic table reading the variable, capped to
 # flight-like values (a 737 table of beta runs to 90 deg; states are drawn where airplanes fly).
 CAPS = {"alpha_deg": (-15.0, 30.0), "beta_deg": (-20.0, 20.0), "mach": (0.05, 2.5)}
@@ -105,6 +108,15 @@ def sampling_ranges(xml_path):
     if "mach" not in out:
         out["kcas"] = {"range": list(DEFAULTS["kcas"]), "from": "default"}
     out["altitude_ft"] = {"range": list(DEFAULTS["altitude_ft"]), "from": "default"}
+    if any(kind == "piston_engine" for kind, _ in engine_files(xml_path)):
+        # at mixture 1 a piston engine is richer than FGPiston's MIXTURE table above about
+        # 9,500 ft and stops (docs/jsbsim.md); its inlet model ends below Mach 1 (flightsim's)
+        out["altitude_ft"] = {"range": [DEFAULTS["altitude_ft"][0], PISTON_CEILING_FT],
+                              "from": f"default, capped at {PISTON_CEILING_FT:g} ft for a "
+                              "piston engine at mixture 1"}
+        if "mach" in out and out["mach"]["range"][1] > PISTON_MACH:
+            out["mach"]["range"][1] = PISTON_MACH
+            out["mach"]["from"] += f", capped at {PISTON_MACH:g} for a piston engine"
     for k in ("p_hat", "q_hat", "r_hat"):
         out[k] = {"range": list(DEFAULTS[k]), "from": "default"}
     for k in ("elevator_cmd", "aileron_cmd", "rudder_cmd"):
@@ -178,6 +190,9 @@ class StateSetter:
         for i in range(m.n_engines):
             m.set(f"fcs/throttle-cmd-norm[{i}]", throttle)
             m.set(f"fcs/mixture-cmd-norm[{i}]", 1.0)
+            # a governed propeller's lever at its maximum rpm, as flightsim's
+            # (Propeller::advance 1; JSBSim's default 0 governs to the minimum rpm)
+            m.set(f"fcs/advance-cmd-norm[{i}]", 1.0)
 
     def settle(self):
         """run_ic() + steady engines until the loads and positions are a fixed point; returns
@@ -227,6 +242,7 @@ class StateSetter:
             "density": f["atmosphere/rho-slugs_ft3"] * U.SLUGFT3,
             "pressure": f["atmosphere/P-psf"] * U.PSF,
             "temperature": f["atmosphere/T-R"] * U.RANKINE,
+            "density_altitude": f["atmosphere/density-altitude"] * U.FT,
             "speed_of_sound": f["atmosphere/a-fps"] * U.FT,
             "airspeed": f["velocities/vt-fps"] * U.FT,
             "cas": f["velocities/vc-kts"] * U.KT,
@@ -245,6 +261,8 @@ class StateSetter:
             "right_aileron": m.get("fcs/right-aileron-pos-rad", 0.0),
             "rudder": m.get("fcs/rudder-pos-rad", 0.0),
             "throttle": [m.get(f"fcs/throttle-pos-norm[{i}]", 0.0) for i in range(m.n_engines)],
+            # a file's FCS may lean it (c172x, c310: automatic mixture control of P-psf)
+            "mixture": [m.get(f"fcs/mixture-pos-norm[{i}]", 1.0) for i in range(m.n_engines)],
             "flaps_deg": m.get("fcs/flap-pos-deg", 0.0),
             "gear": m.get("gear/gear-pos-norm", None),
             "speedbrake": m.get("fcs/speedbrake-pos-norm", None),
@@ -284,6 +302,15 @@ class StateSetter:
         self.set_ic(alt, kcas=r.get("kcas"), mach=r.get("mach"), alpha=alpha, beta=beta)
         self.set_commands(r["elevator_cmd"], r["aileron_cmd"], r["rudder_cmd"], r["throttle_cmd"])
         self.m.run_ic()
+        if self.m.n_engines:
+            # every state starts its engines afresh (FGPropulsion::InitRunning(-1), which sets
+            # throttle and mixture to 1: the commands again after it); else an engine a
+            # previous state stopped (a piston engine above its mixture's ceiling) stays stopped
+            # at every later state
+            self.f["propulsion/set-running"] = -1
+            self.set_commands(r["elevator_cmd"], r["aileron_cmd"], r["rudder_cmd"],
+                              r["throttle_cmd"])
+            self.m.run_ic()
         vt = self.f["velocities/vt-fps"]
         p = r["p_hat"] * 2 * vt / self.b
         q = r["q_hat"] * 2 * vt / self.c
@@ -297,10 +324,13 @@ class StateSetter:
                 "settle": {"passes": passes, "change": change, "moving": moving}}
 
 
-def forces(aircraft, n=200, seed=1):
-    """The forces subcommand's document for one aircraft."""
+def forces(aircraft, n=200, seed=1, altitude_ft=None):
+    """The forces subcommand's document for one aircraft (every state at `altitude_ft` if
+    given, else drawn in sampling_ranges')."""
     m = Model(aircraft)
     ranges = sampling_ranges(m.xml)
+    if altitude_ft is not None:
+        ranges["altitude_ft"] = {"range": [altitude_ft, altitude_ft], "from": "given"}
     setter = StateSetter(m)
     records = [setter.at(s) for s in draw(ranges, n, seed)]
     return {
