@@ -43,7 +43,7 @@ include(GNUInstallDirs)
 # The warnings of every target of the project. Aggregates here are brace-initialized by their
 # leading members and rely on default member initializers for the rest (Plot{title, panels},
 # TrimRequest{...}): GCC 12's -Wmissing-field-initializers flags exactly that idiom, so it is off.
-set(FLIGHTSIM_WARNINGS -Wall -Wextra -Wno-missing-field-initializers)
+set(FLIGHTSIM_WARNINGS -Wall -Wextra)
 
 # The library: physics headers in include/flightsim, each heavy dependency in one src/ file.
 file(GLOB FLIGHTSIM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)

@@ -12,6 +12,7 @@
 
 #include "analysis_model.hpp"
 #include "flightsim/analysis.hpp"
+#include "flightsim/dynamics.hpp"
 #include "flightsim/linearize.hpp"
 #include "flightsim/loading.hpp"
 
@@ -53,7 +54,7 @@ void Solve(const Aircraft& file_aircraft, const SweepRequest& request, Slot& slo
   try {
     TrimRequest trim = request.trim;
     trim.condition = PointCondition(request.base, p);
-    p.condition = ResolveCondition(*trim.condition);
+    p.condition = ResolveCondition(*trim.condition, MachLimitOf(file_aircraft));
     Loading loading;
     loading.mass = p.mass;
     loading.cg = p.cg;

@@ -440,7 +440,8 @@ TrimResult Trim(const Aircraft& ac, const TrimRequest& req) {
   if (!ac.aerodynamics)
     throw InputError("trim: aircraft '" + ac.name +
                      "' has only stability_derivatives; trim needs an `aerodynamics` block");
-  const FlightCondition fc = ResolveCondition(req.condition.value_or(ac.condition));
+  const FlightCondition fc =
+      ResolveCondition(req.condition.value_or(ac.condition), MachLimitOf(ac));
   const TrimSetting s = MakeSetting(ac, req, fc);
   const Environment env = fc.environment();
 

@@ -56,7 +56,8 @@ std::vector<CliErrorCase> Cases() {
        "25000.0"},
       {"trim " + Bad("speed.yaml"), 1, "speed.yaml:25: condition.speed: must be > 0 m/s, got 0"},
       {"trim " + Bad("mach.yaml"), 1,
-       "condition: Mach 0.98 is past 0.95: flightsim's aerodynamic models are for subsonic flight"},
+       "condition: Mach 0.98 is past 0.95: aircraft 'Navion variant''s build-up aerodynamics are "
+       "linear in Mach (CLM, CDM, CmM): subsonic flight only"},
       // The file system.
       {"trim " + Data(""), 1, Data("") + ": is a directory, expected an aircraft file"},
       {"trim /nonexistent/dir/plane.yaml", 1,
@@ -74,8 +75,15 @@ std::vector<CliErrorCase> Cases() {
       {"trim" + navion + " --mach 1e-300", 1,
        "e-298 m/s is below 1 m/s, where the model's validity starts"},
       {"trim" + navion + " --speed 1e308", 1,
-       "e+305 is past 0.95: flightsim's aerodynamic models are for subsonic flight"},
+       "e+305 is past 0.95: aircraft 'North American Navion''s build-up aerodynamics are linear "
+       "in Mach"},
       {"trim" + navion + " --mach 0.96", 1, "condition: Mach 0.96 is past 0.95"},
+      // The limit names the aircraft's own model (#22).
+      {"trim " + Data("f16.yaml") + " --mach 0.96", 1,
+       "condition: Mach 0.96 is past 0.95: aircraft 'NASA F-16 (NESC check-case model)''s DAVE-ML "
+       "aerodynamics (F16_aero.dml) are flown subsonic only"},
+      {"trim " + Data("navion-tables.yaml") + " --mach 0.96", 1,
+       "aerodynamics.tables are flown subsonic only"},
       {"trim" + navion + " --mach nan", 1, "condition: mach must be > 0, got nan"},
       {"trim" + navion + " --altitude inf", 1,
        "condition: altitude must be in [0, 20000] m (ISA model), got inf"},

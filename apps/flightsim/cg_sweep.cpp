@@ -19,6 +19,7 @@
 #include "commands.hpp"
 #include "flightsim/condition.hpp"
 #include "flightsim/configuration.hpp"
+#include "flightsim/dynamics.hpp"
 #include "flightsim/errors.hpp"
 #include "json.hpp"
 #include "modes_report.hpp"
@@ -163,7 +164,7 @@ void AddCgSweepCommand(CLI::App& app) {
   cmd->callback([opts] {
     const Case c = LoadCase(opts->common);
     const CgRange r = ParseCgRange(opts->cg);
-    const FlightCondition fc = ResolveCondition(c.condition);
+    const FlightCondition fc = ResolveCondition(c.condition, MachLimitOf(c.aircraft));
     const CgSweep s = SweepCg(c.aircraft, fc, r.first, r.last, r.step);
     if (!opts->plot.empty()) PlotSweep(opts->plot, c.aircraft, fc, s);
     std::cout << (opts->common.json ? SweepJson(c.aircraft, fc, s) : SweepText(c.aircraft, fc, s));

@@ -31,8 +31,15 @@ struct FlightCondition {
 // terms are linear in Mach, and the bundled table models stop well below the transonic range.
 inline constexpr double kMaxMach = 0.95;
 
+// The highest Mach number an aircraft's model is flown at and why, in the model's own words
+// (MachLimitOf in dynamics.hpp, which knows the model): "Mach M is past <mach>: <why>".
+struct MachLimit {
+  double mach = kMaxMach;
+  std::string why = "flightsim's aerodynamic models are for subsonic flight";
+};
+
 // Validates and resolves a condition; throws InputError naming the quantity and its legal range.
-inline FlightCondition ResolveCondition(const Condition& c) {
+inline FlightCondition ResolveCondition(const Condition& c, const MachLimit& limit = {}) {
   auto fail = [](const std::string& what) { throw InputError("condition: " + what); };
   if (!std::isfinite(c.altitude) || c.altitude < 0.0 || c.altitude > kIsaCeiling)
     fail("altitude must be in [0, 20000] m (ISA model), got " +
@@ -56,9 +63,9 @@ inline FlightCondition ResolveCondition(const Condition& c) {
     f.mach = *c.mach;
     f.speed = f.mach * atm.speed_of_sound;
   }
-  if (f.mach > kMaxMach)
-    fail("Mach " + FormatNumber(f.mach) +
-         " is past 0.95: flightsim's aerodynamic models are for subsonic flight");
+  if (f.mach > limit.mach)
+    fail("Mach " + FormatNumber(f.mach) + " is past " + FormatNumber(limit.mach) + ": " +
+         limit.why);
   if (f.speed < kMinAirspeed)
     fail("speed " + FormatNumber(f.speed) + " m/s is below " + FormatNumber(kMinAirspeed) +
          " m/s, where the model's validity starts");

@@ -8,6 +8,7 @@
 #include "flightsim/air_data.hpp"
 #include "flightsim/aircraft.hpp"
 #include "flightsim/atmosphere.hpp"
+#include "flightsim/condition.hpp"
 #include "flightsim/daveml_aircraft.hpp"
 #include "flightsim/environment.hpp"
 #include "flightsim/jsbsim_aircraft.hpp"
@@ -100,6 +101,25 @@ AeroCoefficients<T> AeroCoefficientsAt(const Aircraft& ac, const AirData<T>& air
     return DavemlAeroCoefficients(*a.daveml, ac.geometry,
                                   FlightQuantitiesAt(air, ambient.altitude, w_B, in.controls));
   return LinearAeroCoefficients(a, in);
+}
+
+// The highest Mach number the aircraft's aerodynamic model is flown at, naming the model, for
+// ResolveCondition; the same choice of model as AeroCoefficientsAt. Each is flown subsonic
+// only: the build-up's Mach terms are linear, the bundled tables stop below the transonic range,
+// and neither a DAVE-ML nor a JSBSim model says where its data end.
+inline MachLimit MachLimitOf(const Aircraft& ac) {
+  if (!ac.aerodynamics) return {};
+  const Aerodynamics& a = *ac.aerodynamics;
+  const std::string whose = "aircraft '" + ac.name + "''s ";
+  if (a.tables) return {kMaxMach, whose + "aerodynamics.tables are flown subsonic only"};
+  if (a.jsbsim)
+    return {kMaxMach, whose + "JSBSim model (" + a.jsbsim->file + ") is flown subsonic only"};
+  if (a.daveml)
+    return {kMaxMach,
+            whose + "DAVE-ML aerodynamics (" + a.daveml->file + ") are flown subsonic only"};
+  return {kMaxMach, whose +
+                        "build-up aerodynamics are linear in Mach (CLM, CDM, CmM): subsonic "
+                        "flight only"};
 }
 
 // The thrust from the aircraft's propulsion model: its engines, a DAVE-ML model or a JSBSim
