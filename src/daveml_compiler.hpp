@@ -53,7 +53,7 @@ class Compiler {
     int step = 0;
     int base = 0;
     std::size_t jump = 0;
-    std::vector<std::size_t> to_end;
+    std::vector<std::size_t> to_end{};
     bool otherwise = false;
   };
 

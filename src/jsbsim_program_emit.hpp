@@ -56,7 +56,7 @@ struct Slot {
   double value = std::numeric_limits<double>::quiet_NaN();  // a constant's
   bool root = false;                                        // a Term or Require
   int definition = -1;
-  std::string second_writer;  // a second component writing it, where (see Registry::Define)
+  std::string second_writer{};  // a second component writing it, where (see Registry::Define)
 };
 
 // The compiler's state: the slots, keyed by canonical property, and the definitions.

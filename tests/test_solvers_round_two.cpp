@@ -87,18 +87,30 @@ TEST(TrimReliability, AReturnedTrimIsFiniteAndBalanced) {
   }
 }
 
+// A request of the four manoeuvre fields (turn rate, bank, sideslip, load factor), the rest
+// default.
+TrimRequest Maneuver(std::optional<double> turn_rate, std::optional<double> bank,
+                     std::optional<double> sideslip, std::optional<double> load_factor) {
+  TrimRequest r;
+  r.turn_rate = turn_rate;
+  r.bank = bank;
+  r.sideslip = sideslip;
+  r.load_factor = load_factor;
+  return r;
+}
+
 TEST(TrimReliability, RequestMessagesNameTheApiField) {
   const struct {
     TrimRequest request;
     const char* message;
   } cases[] = {
-      {{std::nullopt, std::nullopt, 1.5, std::nullopt, std::nullopt},
+      {Maneuver(std::nullopt, 1.5, std::nullopt, std::nullopt),
        "trim: TrimRequest::bank must be within (-80, 80) deg"},
-      {{std::nullopt, 2.0, std::nullopt, std::nullopt, std::nullopt},
+      {Maneuver(2.0, std::nullopt, std::nullopt, std::nullopt),
        "trim: TrimRequest::turn_rate must be within [-57.3, 57.3] deg/s"},
-      {{std::nullopt, std::nullopt, std::nullopt, 0.6, std::nullopt},
+      {Maneuver(std::nullopt, std::nullopt, 0.6, std::nullopt),
        "trim: TrimRequest::sideslip must be within (-30, 30) deg"},
-      {{std::nullopt, std::nullopt, std::nullopt, std::nullopt, 11.0},
+      {Maneuver(std::nullopt, std::nullopt, std::nullopt, 11.0),
        "trim: TrimRequest::load_factor must be in (0, 10]"},
   };
   for (const auto& c : cases) {

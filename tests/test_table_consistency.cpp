@@ -44,9 +44,12 @@ TEST(TableConsistency, DerivativesPrintRoundOffAsZero) {
   }
   ASSERT_GE(rows.size(), 30u);
   for (const Row& x : rows) {
-    if (x.nondimensional != 0) EXPECT_GE(std::abs(x.nondimensional), 1e-12 * largest[x.group]);
-    if (x.dimensional != 0)
+    if (x.nondimensional != 0) {
+      EXPECT_GE(std::abs(x.nondimensional), 1e-12 * largest[x.group]);
+    }
+    if (x.dimensional != 0) {
       EXPECT_GE(std::abs(x.dimensional), 1e-12 * largest[x.group + " " + x.unit]) << x.name;
+    }
     if (x.name == "Cxq" || x.name == "Cmu" || x.name == "Cxde") {
       EXPECT_EQ(x.nondimensional, 0) << x.name;
       EXPECT_EQ(x.dimensional, 0) << x.name;

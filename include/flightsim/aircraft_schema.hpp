@@ -38,14 +38,14 @@ struct KeyRule {
   std::string_view key;
   KeyKind kind = KeyKind::kNumber;
   bool required = false;
-  std::string_view default_text;    // the docs' "required / default" column
-  std::vector<NumberCheck> checks;  // numbers (each component of a vector): first failing wins
-  std::string_view unit;            // of the legal range, in the docs
-  std::string_view meaning;         // docs
+  std::string_view default_text{};    // the docs' "required / default" column
+  std::vector<NumberCheck> checks{};  // numbers (each component of a vector): first failing wins
+  std::string_view unit{};            // of the legal range, in the docs
+  std::string_view meaning{};         // docs
   // Numbers: where the value goes (the struct's type and a setter); none for the rest, which
   // the loader reads by hand.
   const std::type_info* target = nullptr;
-  std::function<void(void*, double)> set;
+  std::function<void(void*, double)> set{};
 };
 
 struct BlockSchema {
