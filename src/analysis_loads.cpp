@@ -19,10 +19,6 @@ using detail::FileReader;
 using detail::MapReader;
 using detail::YamlNode;
 
-NumberCheck Within(double lo, double hi, bool lo_open = false) {
-  return {{lo, hi, lo_open, false}, {}, {}};
-}
-
 const BlockSchema& TopSchema() {
   static const BlockSchema s{"", {{"states", KeyKind::kList, true}}};
   return s;
@@ -34,19 +30,19 @@ const BlockSchema& StateSchema() {
   static const double kPi = std::acos(-1.0);
   static const BlockSchema s{
       "states[]",
-      {{"altitude", KeyKind::kNumber, true, "", {Within(-1e3, 1e5)}, "m"},
-       {"density_altitude", KeyKind::kNumber, true, "", {Within(-1e4, 1e5)}, "m"},
-       {"temperature", KeyKind::kNumber, true, "", {Within(0, 1e3, true)}, "K"},
-       {"pressure", KeyKind::kNumber, true, "", {Within(0, 2e5, true)}, "Pa"},
-       {"density", KeyKind::kNumber, true, "", {Within(0, 10, true)}, "kg/m^3"},
-       {"speed_of_sound", KeyKind::kNumber, true, "", {Within(0, 1e3, true)}, "m/s"},
-       {"uvw", KeyKind::kVector3, true, "", {Within(-1e4, 1e4)}, "m/s"},
-       {"pqr", KeyKind::kVector3, true, "", {Within(-1e2, 1e2)}, "rad/s"},
-       {"alphadot", KeyKind::kNumber, true, "", {Within(-1e2, 1e2)}, "rad/s"},
-       {"elevator", KeyKind::kNumber, true, "", {Within(-kPi, kPi)}, "rad"},
-       {"aileron", KeyKind::kNumber, true, "", {Within(-kPi, kPi)}, "rad"},
-       {"rudder", KeyKind::kNumber, true, "", {Within(-kPi, kPi)}, "rad"},
-       {"throttle", KeyKind::kNumber, true, "", {Within(0, 1)}, ""}}};
+      {{"altitude", KeyKind::kNumber, true, "", {RangeCheck(-1e3, 1e5)}, "m"},
+       {"density_altitude", KeyKind::kNumber, true, "", {RangeCheck(-1e4, 1e5)}, "m"},
+       {"temperature", KeyKind::kNumber, true, "", {RangeCheck(0, 1e3, true)}, "K"},
+       {"pressure", KeyKind::kNumber, true, "", {RangeCheck(0, 2e5, true)}, "Pa"},
+       {"density", KeyKind::kNumber, true, "", {RangeCheck(0, 10, true)}, "kg/m^3"},
+       {"speed_of_sound", KeyKind::kNumber, true, "", {RangeCheck(0, 1e3, true)}, "m/s"},
+       {"uvw", KeyKind::kVector3, true, "", {RangeCheck(-1e4, 1e4)}, "m/s"},
+       {"pqr", KeyKind::kVector3, true, "", {RangeCheck(-1e2, 1e2)}, "rad/s"},
+       {"alphadot", KeyKind::kNumber, true, "", {RangeCheck(-1e2, 1e2)}, "rad/s"},
+       {"elevator", KeyKind::kNumber, true, "", {RangeCheck(-kPi, kPi)}, "rad"},
+       {"aileron", KeyKind::kNumber, true, "", {RangeCheck(-kPi, kPi)}, "rad"},
+       {"rudder", KeyKind::kNumber, true, "", {RangeCheck(-kPi, kPi)}, "rad"},
+       {"throttle", KeyKind::kNumber, true, "", {RangeCheck(0, 1)}, ""}}};
   return s;
 }
 

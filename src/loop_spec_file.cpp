@@ -19,10 +19,6 @@ using detail::FileReader;
 using detail::MapReader;
 using detail::YamlNode;
 
-NumberCheck Within(double lo, double hi, bool lo_open = false) {
-  return {{lo, hi, lo_open, false}, {}, {}};
-}
-
 const BlockSchema& TopSchema() {
   static const BlockSchema s{"",
                              {{"controls", KeyKind::kList, true},
@@ -35,16 +31,17 @@ const BlockSchema& TopSchema() {
 }
 
 const BlockSchema& FeedbackSchema() {
-  static const BlockSchema s{"feedback[]",
-                             {{"name", KeyKind::kString, true},
-                              {"gains", KeyKind::kMap, true},
-                              {"lag", KeyKind::kNumber, false, "0", {Within(0, 1e4)}, "s"},
-                              {"washout", KeyKind::kNumber, false, "0", {Within(0, 1e4)}, "s"}}};
+  static const BlockSchema s{
+      "feedback[]",
+      {{"name", KeyKind::kString, true},
+       {"gains", KeyKind::kMap, true},
+       {"lag", KeyKind::kNumber, false, "0", {RangeCheck(0, 1e4)}, "s"},
+       {"washout", KeyKind::kNumber, false, "0", {RangeCheck(0, 1e4)}, "s"}}};
   return s;
 }
 
 const BlockSchema& ElementSchema() {
-  static const NumberCheck gain = Within(-kMaxLoopGain, kMaxLoopGain);
+  static const NumberCheck gain = RangeCheck(-kMaxLoopGain, kMaxLoopGain);
   static const BlockSchema s{"controller[]",
                              {{"control", KeyKind::kString, true},
                               {"feedback", KeyKind::kString, true},
@@ -55,7 +52,7 @@ const BlockSchema& ElementSchema() {
                                KeyKind::kNumber,
                                false,
                                "0.01",
-                               {Within(kMinSpecTimeConstant, 1e4)},
+                               {RangeCheck(kMinSpecTimeConstant, 1e4)},
                                "s"}}};
   return s;
 }
@@ -139,7 +136,7 @@ LoopSpec ParseLoopSpec(const std::string& text, const std::string& file_name) {
   BlockSchema gains_schema{"feedback[].gains", {}};
   for (const std::string& y : spec.outputs)
     gains_schema.keys.push_back(
-        {y, KeyKind::kNumber, false, "0", {Within(-kMaxLoopGain, kMaxLoopGain)}});
+        {y, KeyKind::kNumber, false, "0", {RangeCheck(-kMaxLoopGain, kMaxLoopGain)}});
   for (std::size_t i = 0; i < feedback.items.size(); ++i) {
     const std::string path = "feedback[" + std::to_string(i) + "]";
     const MapReader f(reader, *feedback.items[i], path, 0, FeedbackSchema());
@@ -207,7 +204,7 @@ LoopSpec ParseLoopSpec(const std::string& text, const std::string& file_name) {
   if (root.Has("step")) {
     BlockSchema step_schema{"step", {}};
     for (const SpecFeedback& f : spec.feedback)
-      step_schema.keys.push_back({f.name, KeyKind::kNumber, false, "0", {Within(-1e3, 1e3)}});
+      step_schema.keys.push_back({f.name, KeyKind::kNumber, false, "0", {RangeCheck(-1e3, 1e3)}});
     const MapReader step(reader, root.Required("step"), "step", root.KeyLine("step"), step_schema);
     for (std::size_t i = 0; i < spec.feedback.size(); ++i)
       if (const std::optional<detail::Number> n = step.OptionalNumber(spec.feedback[i].name))

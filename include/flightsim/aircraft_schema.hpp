@@ -32,6 +32,11 @@ struct NumberCheck {
   std::string_view reason;
 };
 
+// The check of a number in [lo, hi] ((lo, hi] with lo_open), its message generated.
+inline NumberCheck RangeCheck(double lo, double hi, bool lo_open = false) {
+  return {{lo, hi, lo_open, false}, {}, {}};
+}
+
 enum class KeyKind { kNumber, kString, kBool, kVector3, kMap, kList, kChoice };
 
 struct KeyRule {
