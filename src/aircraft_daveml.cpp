@@ -3,11 +3,13 @@
 #include "aircraft_daveml.hpp"
 
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "flightsim/aircraft_schema.hpp"
 #include "flightsim/daveml.hpp"
 #include "flightsim/errors.hpp"
 
@@ -180,12 +182,28 @@ Eigen::Vector3d ReadDavemlMassProperties(const FileReader& reader, const MapRead
   std::array<double, 8> v{};
   for (std::size_t k = 0; k < v.size(); ++k)
     v[k] = out[k].slot < 0 ? 0.0 : out[k].scale * w.slots[out[k].slot];
-  // Positive mass and moments of inertia; the inertia's triangle rules are the resolve step's.
-  for (std::size_t k = 0; k < 4; ++k)
-    if (!(v[k] > 0))
-      reader.Fail(
-          map.KeyLine("outputs"), map.Child("outputs"),
-          std::string(kNames[k]) + " from " + file + " must be > 0, got " + ExactNumber(v[k]));
+  // Every output finite; the mass, moments of inertia and centre of mass within the file's own
+  // ranges for `mass`, `inertia` and a `cg_from_mrc` (the same rules); the inertia's triangle
+  // rules are the resolve step's.
+  const auto fail = [&](std::size_t k, const std::string& must) {
+    reader.Fail(
+        map.KeyLine("outputs"), map.Child("outputs"),
+        std::string(kNames[k]) + " from " + file + " " + must + ", got " + ExactNumber(v[k]));
+  };
+  for (std::size_t k = 0; k < v.size(); ++k)
+    if (!std::isfinite(v[k])) fail(k, "must be a finite number");
+  const KeyRule& cg = SchemaBlock("aerodynamics.tables").Rule("cg_from_mrc");
+  const KeyRule* rules[8] = {&SchemaBlock("").Rule("mass"),
+                             &SchemaBlock("inertia").Rule("Ixx"),
+                             &SchemaBlock("inertia").Rule("Iyy"),
+                             &SchemaBlock("inertia").Rule("Izz"),
+                             &SchemaBlock("inertia").Rule("Ixz"),
+                             &cg,
+                             &cg,
+                             &cg};
+  for (std::size_t k = 0; k < v.size(); ++k)
+    for (const NumberCheck& c : rules[k]->checks)
+      if (!c.legal.Contains(v[k])) fail(k, CheckMessage(*rules[k], c));
   ac.mass = v[0];
   ac.inertia = Inertia{v[1], v[2], v[3], v[4]};
   return Eigen::Vector3d(v[5], v[6], v[7]);

@@ -27,7 +27,8 @@ std::vector<double> Compiler::NumberList(const Element& e, std::size_t keep,
     const std::optional<double> x = ParseNumber(token);
     ++count;
     if (!x)
-      Fail(e, "value " + std::to_string(count) + " '" + std::string(token) + "' is not a number");
+      Fail(e, "value " + std::to_string(count) + " '" + std::string(token) + "' " +
+                  xml::NotANumber(token));
     if (!std::isfinite(*x))
       Fail(e, "value " + std::to_string(count) + " '" + std::string(token) + "' is not finite");
     if (values.size() < keep) values.push_back(*x);

@@ -1,6 +1,7 @@
 // S-119 units strings to SI factors (include/flightsim/daveml.hpp).
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string_view>
 
@@ -44,6 +45,11 @@ constexpr std::array<BaseUnit, 21> kBaseUnits = {{
     {"h", 3600.0},
 }};
 
+// A factor a unit can have: finite and a normal double (h99h99, 3600^198, is no unit).
+bool IsUnitFactor(double si) {
+  return std::isfinite(si) && si >= std::numeric_limits<double>::min();
+}
+
 // A product of base units with optional integer powers ("slugft2", "ftlbf", "s2").
 std::optional<double> ProductToSi(std::string_view text) {
   double scale = 1.0;
@@ -62,6 +68,7 @@ std::optional<double> ProductToSi(std::string_view text) {
       power = power * 10 + (text[i++] - '0');
     if (i < text.size() && text[i] >= '0' && text[i] <= '9') return std::nullopt;
     scale *= std::pow(match->si, power == 0 ? 1 : power);
+    if (!IsUnitFactor(scale)) return std::nullopt;
   }
   return scale;
 }
@@ -77,7 +84,7 @@ std::optional<double> UnitsToSi(std::string_view units) {
   if (bar != std::string_view::npos && denominator.empty()) return std::nullopt;
   const std::optional<double> top = numerator.empty() ? 1.0 : ProductToSi(numerator);
   const std::optional<double> bottom = denominator.empty() ? 1.0 : ProductToSi(denominator);
-  if (!top || !bottom) return std::nullopt;
+  if (!top || !bottom || !IsUnitFactor(*top / *bottom)) return std::nullopt;
   return *top / *bottom;
 }
 

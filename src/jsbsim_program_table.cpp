@@ -38,7 +38,8 @@ std::vector<std::vector<double>> DataLines(const std::string& file, const Elemen
         const std::string token(text.substr(i, j - i));
         const std::optional<double> x = xml::ParseNumber(token);
         if (!x || !std::isfinite(*x))
-          Fail(file, data, "'" + token + "' on line " + std::to_string(line) + " is not a number");
+          Fail(file, data,
+               "'" + token + "' on line " + std::to_string(line) + " " + xml::NotANumber(token));
         numbers.push_back(*x);
       }
       i = j;

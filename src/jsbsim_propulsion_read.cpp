@@ -80,7 +80,7 @@ std::vector<double> Numbers(const std::string& text, const std::string& file,
   std::string token;
   while (in >> token) {
     const std::optional<double> v = xml::ParseNumber(token);
-    if (!v) Fail(file, e, "'" + token + "' is not a number");
+    if (!v) Fail(file, e, "'" + token + "' " + xml::NotANumber(token));
     out.push_back(*v);
   }
   return out;

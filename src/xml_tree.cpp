@@ -9,6 +9,7 @@
 #include <new>
 
 #include "flightsim/errors.hpp"
+#include "flightsim/number_text.hpp"
 
 namespace flightsim::xml {
 namespace {
@@ -134,6 +135,13 @@ std::string Trim(std::string_view s) {
   if (first == std::string_view::npos) return {};
   const std::size_t last = s.find_last_not_of(" \t\r\n");
   return std::string(s.substr(first, last - first + 1));
+}
+
+std::string NotANumber(std::string_view token) {
+  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+  const DecimalFit fit = ReadDecimal(token).fit;
+  return fit == DecimalFit::kTooLarge || fit == DecimalFit::kTooSmall ? DecimalFitText(fit)
+                                                                      : "is not a number";
 }
 
 std::optional<double> ParseNumber(std::string_view token) {

@@ -56,4 +56,9 @@ std::string Trim(std::string_view s);
 // A decimal number, the whole token (a leading '+' allowed); nothing otherwise.
 std::optional<double> ParseNumber(std::string_view token);
 
+// Why ParseNumber refused `token`, for a message: "is past the largest double (1.8e308)"
+// (1e400), "is below the smallest normal double (2.2e-308) and not 0" (1e-400), else "is not a
+// number".
+std::string NotANumber(std::string_view token);
+
 }  // namespace flightsim::xml

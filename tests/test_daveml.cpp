@@ -92,7 +92,9 @@ TEST(Daveml, UnitsToSi) {
     ASSERT_TRUE(got.has_value()) << units;
     EXPECT_NEAR(*got, si, 1e-12 * si) << units;  // products of exact factors: rounding only
   }
-  for (const char* bad : {"", "furlong", "ft_", "ft_s_s", "nim_h", "ft999"})
+  // The last four overflow or underflow a double (3600^198, 0.0254^396): no unit (#27).
+  for (const char* bad : {"", "furlong", "ft_", "ft_s_s", "nim_h", "ft999", "h99h99", "h99_h99",
+                          "_h99h99", "in99in99in99in99"})
     EXPECT_FALSE(daveml::UnitsToSi(bad).has_value()) << bad;
 }
 
@@ -227,6 +229,15 @@ TEST(Daveml, BadInputsAreOneLineWithFileLineAndElement) {
       {"used_before_defined.dml",
        "used_before_defined.dml:10: ci: variable 'u' (line 6) used before it is defined"},
       {"unknown_units.dml", "unknown_units.dml:6: variableDef: units 'furlong' not known"},
+      // 3600^198 is past a double: no unit (#27 item 6).
+      {"unit_past_double.dml", "unit_past_double.dml:6: variableDef: units 'h99h99' not known"},
+      // Numbers past a double, or below its smallest normal, say so (#27 item 6).
+      {"breakpoint_past_double.dml",
+       "breakpoint_past_double.dml:7: bpVals: value 3 '1e400' is past the largest double "
+       "(1.8e308)"},
+      {"breakpoint_below_double.dml",
+       "breakpoint_below_double.dml:7: bpVals: value 2 '1e-400' is below the smallest normal "
+       "double (2.2e-308) and not 0"},
       {"table_size.dml",
        "table_size.dml:14: dataTable: table 'f' has 2 values, its breakpoints need 3"},
       {"breakpoints_not_increasing.dml",

@@ -182,6 +182,45 @@ TEST(DavemlHostile, ATableOf2To64PointsIsRefusedNotWrappedToZero) {
             std::string::npos);
 }
 
+// The message of loading data/f16.yaml with its mass model's `from` text replaced by `to`.
+std::string F16WithInertiaEdited(const std::string& from, const std::string& to) {
+  std::string dml_text = testing::FileText(testing::DataFile("F16_inertia.dml"));
+  const std::size_t at = dml_text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at == std::string::npos) return {};
+  dml_text.replace(at, from.size(), to);
+  const std::string dml =
+      ::testing::TempDir() + "flightsim_inertia_" + std::to_string(getpid()) + ".dml";
+  std::ofstream(dml) << dml_text;
+  std::string yaml = testing::FileText(testing::DataFile("f16.yaml"));
+  const std::string inertia = "daveml: F16_inertia.dml";
+  yaml.replace(yaml.find(inertia), inertia.size(), "daveml: " + dml);
+  const std::string message =
+      InputErrorOf([&] { ParseAircraft(yaml, testing::DataFile("f16.yaml")); });
+  std::remove(dml.c_str());
+  const std::size_t key = message.find("mass_properties.outputs: ");
+  if (key == std::string::npos) return message;
+  std::string what = message.substr(key + 25);
+  const std::size_t path = what.find(dml);
+  if (path != std::string::npos) what.replace(path, dml.size(), "F16_inertia.dml");
+  return what;
+}
+
+TEST(DavemlHostile, AMassModelsOutputsAreFiniteAndInTheFilesOwnRanges) {
+  // A mass of 1e300 slug, an Ixz of 1.5e308 slug ft^2 (past a double in SI: inf) and a centre of
+  // mass 1e4 ft off were taken as they came (#27 item 6); now each is refused at load, naming
+  // the output and the range the aircraft file's own `mass`, `inertia` and `cg_from_mrc` have.
+  EXPECT_EQ(F16WithInertiaEdited("initialValue=\"637.1595\"", "initialValue=\"1e300\"")
+                .substr(0, 100),  // the value's first 15 digits: 1e300 slug in kg
+            "mass from F16_inertia.dml must be in [0.01, 1e+07] kg (10 g to 15x the An-225), "
+            "got 1.45939029372063");
+  EXPECT_EQ(F16WithInertiaEdited("initialValue=\"982.0\"", "initialValue=\"1.5e308\""),
+            "Ixz from F16_inertia.dml must be a finite number, got inf");
+  EXPECT_EQ(
+      F16WithInertiaEdited("sign=\"RT\" initialValue=\"0\"", "sign=\"RT\" initialValue=\"1e4\""),
+      "cg_y from F16_inertia.dml must be in [-1000, 1000] m (on the airframe), got 3048");
+}
+
 TEST(DavemlHostile, TableProblemRefusesAGridPastTheLimitWithoutWrapping) {
   GriddedTable t;
   TableAxis a;
