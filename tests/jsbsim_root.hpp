@@ -1,6 +1,7 @@
-// Where the tests find JSBSim's aircraft: FLIGHTSIM_JSBSIM_ROOT (JSBSim's root, with aircraft/
-// and engine/: jsbsim.get_default_root_dir()), else the pinned jsbsim package in the source
-// tree's .venv (python/requirements.txt; scripts/setup.sh installs it).
+// Where the tests and the benchmarks (bench/bench_jsbsim.cpp) find JSBSim's aircraft:
+// FLIGHTSIM_JSBSIM_ROOT (JSBSim's root, with aircraft/ and engine/: jsbsim.get_default_root_dir()),
+// else the pinned jsbsim package in the source tree's .venv (python/requirements.txt;
+// scripts/setup.sh installs it).
 #pragma once
 
 #include <cstdlib>
