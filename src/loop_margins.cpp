@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "flightsim/loop.hpp"
+#include "flightsim/root_finding.hpp"
 #include "flightsim/types.hpp"
 
 namespace flightsim {
@@ -95,43 +96,6 @@ void AddCandidates(Poly p, const Poly& scale, std::vector<double>& w) {
   }
 }
 
-// Root of f in [a, b] (f(a), f(b) of opposite signs) by Brent's method, to 1e-14 in a and b
-// (log w: 1e-14 relative in w, far below the 1e-10 the margins are stated to).
-double Brent(const std::function<double(double)>& f, double a, double b, double fa, double fb) {
-  double c = a, fc = fa, d = b - a, e = d;
-  for (int iteration = 0; iteration < 200; ++iteration) {
-    if ((fb > 0) == (fc > 0)) c = a, fc = fa, d = e = b - a;
-    if (std::abs(fc) < std::abs(fb)) a = b, b = c, c = a, fa = fb, fb = fc, fc = fa;
-    const double tol = 2.0 * 2.2e-16 * std::abs(b) + 0.5e-14;
-    const double m = 0.5 * (c - b);
-    if (std::abs(m) <= tol || fb == 0.0) return b;
-    if (std::abs(e) >= tol && std::abs(fa) > std::abs(fb)) {
-      double p, q, r;
-      const double s = fb / fa;
-      if (a == c) {
-        p = 2.0 * m * s, q = 1.0 - s;  // secant
-      } else {                         // inverse quadratic interpolation
-        q = fa / fc, r = fb / fc;
-        p = s * (2.0 * m * q * (q - r) - (b - a) * (r - 1.0));
-        q = (q - 1.0) * (r - 1.0) * (s - 1.0);
-      }
-      if (p > 0) q = -q;
-      p = std::abs(p);
-      if (2.0 * p < std::min(3.0 * m * q - std::abs(tol * q), std::abs(e * q))) {
-        e = d, d = p / q;
-      } else {
-        d = m, e = m;
-      }
-    } else {
-      d = m, e = m;
-    }
-    a = b, fa = fb;
-    b += std::abs(d) > tol ? d : (m > 0 ? tol : -tol);
-    fb = f(b);
-  }
-  return b;
-}
-
 // Every sign change of f(ln w) over the span, with the candidates cutting the span into
 // brackets (at the geometric means of neighbouring candidates); the roots, increasing.
 std::vector<double> Crossings(std::vector<double> candidates, Span span,
@@ -150,7 +114,8 @@ std::vector<double> Crossings(std::vector<double> candidates, Span span,
   for (size_t i = 0; i + 1 < cuts.size(); ++i) {
     const double f1 = f(cuts[i + 1]);
     // An end exactly at 0 counts as positive: a root on a cut is found once.
-    if ((f0 < 0) != (f1 < 0)) roots.push_back(std::exp(Brent(f, cuts[i], cuts[i + 1], f0, f1)));
+    if ((f0 < 0) != (f1 < 0))
+      roots.push_back(std::exp(BrentRoot(f, cuts[i], cuts[i + 1], f0, f1, 0.0, 1e-14)));
     f0 = f1;
   }
   return roots;

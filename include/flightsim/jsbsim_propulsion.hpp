@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "flightsim/errors.hpp"
+#include "flightsim/root_finding.hpp"
 #include "flightsim/tables.hpp"
 #include "flightsim/types.hpp"
 
@@ -269,14 +270,10 @@ T PowerExcess(const Engine& e, const T& rps, const T& pitch, const T& throttle,
   return power - PropellerAt(e.propeller, rps, pitch, a).power_required;
 }
 
-// The root of g on [lo, hi] (g(lo) > 0 > g(hi)) by bisection, in double.
+// The root of g on [lo, hi] (g(lo) > 0 > g(hi)), in double, to 1e-13 of it.
 template <typename G>
-double Bisect(const G& g, double lo, double hi) {
-  for (int i = 0; i < 200 && hi - lo > 1e-13 * hi; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (g(mid) > 0.0 ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
+double RootBetween(const G& g, double lo, double hi) {
+  return BrentRoot(g, lo, hi, g(lo), g(hi), 1e-13, 0.0);
 }
 
 template <typename T>
@@ -312,7 +309,7 @@ struct EngineOutput {
 // the governed rpm MinRPM + advance (MaxRPM - MinRPM) with the pitch of the balance (the
 // governor's Pitch -= dRPM dt settled), or at a pitch limit and the rpm of the balance there
 // (of several balances, the one JSBSim's rpm reaches from its start at twice the idle rpm).
-// The balance is found by bisection on the values and one Newton step in T, so a Jet carries
+// The balance is found by Brent's method on the values and one Newton step in T, so a Jet carries
 // the implicit derivatives. NoSolutionError when the engine cannot keep 80 % of its idle rpm
 // (FGPiston stops there).
 template <typename T>
@@ -357,7 +354,8 @@ EngineOutput<T> EngineAt(const Engine& e, const EngineConditions<T>& c, const T&
   };
   // The rps of the power balance at a fixed pitch: the one JSBSim's rpm settles at from its
   // start at twice the idle rpm (FGPiston::InitRunning), found by stepping from there (upwards
-  // while the engine has power to spare, downwards while it has not) and bisecting the step.
+  // while the engine has power to spare, downwards while it has not) and finding the root in the
+  // step.
   const auto balance_rps = [&](double pitch) {
     const double to_rps = 1.0 / (60.0 * p.gear_ratio);
     const double stop = 0.8 * e.piston.idle_rpm * to_rps, start = 2.0 * e.piston.idle_rpm * to_rps;
@@ -375,7 +373,7 @@ EngineOutput<T> EngineAt(const Engine& e, const EngineConditions<T>& c, const T&
                               FormatNumber(1.3 * e.piston.mixture * 101325.0 / av.p_amb_pa / 14.7) +
                               " at mixture " + FormatNumber(e.piston.mixture) + ")");
     }
-    return Bisect(g, lo, hi);
+    return RootBetween(g, lo, hi);
   };
   double rps0 = 0.0, pitch0 = p.min_pitch;
   bool solve_pitch = false;
@@ -389,7 +387,7 @@ EngineOutput<T> EngineAt(const Engine& e, const EngineConditions<T>& c, const T&
       pitch0 = p.max_pitch;  // overspeed at coarse pitch
       rps0 = balance_rps(pitch0);
     } else {
-      pitch0 = Bisect(g, p.min_pitch, p.max_pitch);
+      pitch0 = RootBetween(g, p.min_pitch, p.max_pitch);
       rps0 = governed;
       solve_pitch = true;
     }
