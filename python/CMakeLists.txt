@@ -23,7 +23,9 @@ set(PYBIND11_FINDPYTHON ON)
 find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 REQUIRED CONFIG)
 
-pybind11_add_module(_flightsim src/module.cpp src/pipeline.cpp)
+pybind11_add_module(_flightsim src/module.cpp src/bind_aircraft.cpp src/bind_analyses.cpp
+  src/bind_bench.cpp src/bind_mode.cpp src/bind_operating_point.cpp src/convert.cpp
+  src/pipeline.cpp)
 target_link_libraries(_flightsim PRIVATE flightsim::flightsim)
 target_compile_options(_flightsim PRIVATE -Wall -Wextra)
 target_compile_features(_flightsim PRIVATE cxx_std_17)
