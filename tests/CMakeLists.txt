@@ -61,3 +61,19 @@ add_test(NAME jsbsim_compare_tests
   COMMAND /bin/sh ${PROJECT_SOURCE_DIR}/tools/tests/run.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(jsbsim_compare_tests PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
   ENVIRONMENT "FLIGHTSIM_EXE=$<TARGET_FILE:flightsim_cli>")
+
+# The program's command files are compiled in unity batches (apps/flightsim/CMakeLists.txt), and
+# which files share a batch follows from the file list: this test compiles them all as one unit
+# (syntax only), so two files' private names can never meet in some later batch.
+set(FLIGHTSIM_CLI_ONE_UNIT "")
+foreach(source IN LISTS FLIGHTSIM_CLI_UNITY_SOURCES)
+  string(APPEND FLIGHTSIM_CLI_ONE_UNIT "#include \"${source}\"\n")
+endforeach()
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/cli_as_one_unit.cpp
+     CONTENT "${FLIGHTSIM_CLI_ONE_UNIT}")
+add_test(NAME cli_sources_as_one_unit
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -Wall -Wextra
+                 -DFLIGHTSIM_VERSION="0"
+                 "-I$<JOIN:$<FILTER:$<TARGET_PROPERTY:flightsim_cli,INCLUDE_DIRECTORIES>,EXCLUDE,^/usr/include$>,;-I>"
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_as_one_unit.cpp
+         COMMAND_EXPAND_LISTS)

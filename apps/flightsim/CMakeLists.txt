@@ -33,6 +33,8 @@ target_link_libraries(flightsim_cli PRIVATE flightsim_cli_io flightsim CLI11::CL
 # 7 s of CPU at -O3 (its validators' objects), and the analysis headers; once per batch instead
 # of once per file takes the program from about 230 to 80 s of CPU (docs/architecture.md).
 set_target_properties(flightsim_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
+# For tests/CMakeLists.txt's cli_sources_as_one_unit (any two files may share a batch).
+set(FLIGHTSIM_CLI_UNITY_SOURCES ${FLIGHTSIM_APP_SOURCES} PARENT_SCOPE)
 flightsim_link_static_dependencies(flightsim_cli)
 target_compile_options(flightsim_cli PRIVATE ${FLIGHTSIM_WARNINGS})
 # `flightsim --version` prints the project's version (main.cpp only).

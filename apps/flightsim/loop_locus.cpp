@@ -13,7 +13,7 @@
 namespace flightsim::cli {
 namespace {
 
-std::string Complex(std::complex<double> p) {
+std::string PoleText(std::complex<double> p) {
   return p.imag() == 0.0 ? fmt::format("{:.4f}", p.real())
                          : fmt::format("{:.4f}{:+.4f}i", p.real(), p.imag());
 }
@@ -58,12 +58,12 @@ std::string RootLocusTable(const RootLocus& locus) {
       else
         crossings = p.real() < 0.0 ? "stable throughout" : "unstable throughout";
     }
-    s += fmt::format("  {:<24}{:<26}{}\n", br.mode, Complex(br.poles.front()), crossings);
+    s += fmt::format("  {:<24}{:<26}{}\n", br.mode, PoleText(br.poles.front()), crossings);
   }
   s += "  gain      poles\n";
   for (std::size_t i = 0; i < locus.gains.size(); ++i) {
     s += fmt::format("  {:<10.5g}", locus.gains[i]);
-    for (std::size_t b : listed) s += fmt::format("{:>22}", Complex(locus.branches[b].poles[i]));
+    for (std::size_t b : listed) s += fmt::format("{:>22}", PoleText(locus.branches[b].poles[i]));
     s += "\n";
   }
   return s;

@@ -177,8 +177,8 @@ std::string FiguresText(const ModeFigures& f) {
   return s + fmt::format(", log decrement {}\n", Opt(f.log_decrement, "{:.4g}"));
 }
 
-std::string BlockText(const char* title, const char* time_hat, const BlockModes& b,
-                      const std::vector<ApproximateMode>& approximations) {
+std::string ModesBlockText(const char* title, const char* time_hat, const BlockModes& b,
+                           const std::vector<ApproximateMode>& approximations) {
   std::string s = fmt::format("\n{}\n", title);
   s += fmt::format("  characteristic polynomial   {}   (s in 1/s)\n",
                    Polynomial(b.characteristic_polynomial, "s"));
@@ -218,10 +218,10 @@ std::string ModesText(const ModesAnalysis& a) {
   std::string s = a.trim ? TrimText(*a.trim)
                          : "trim       none: the stability-derivative model at its reference\n";
   s += fmt::format("axes       {}\n", a.linear.axes == Axes::kStability ? "stability" : "body");
-  s += BlockText("longitudinal  [u_hat = u/u0, alpha = w/u0, q_hat = q c/2u0, theta]",
-                 "t_hat = 2 u0 t / c", a.modes.longitudinal, a.longitudinal_approximations);
-  s += BlockText("lateral  [beta = v/u0, p_hat = p b/2u0, r_hat = r b/2u0, phi, psi; y_E_hat]",
-                 "t_hat = 2 u0 t / b", a.modes.lateral, a.lateral_approximations);
+  s += ModesBlockText("longitudinal  [u_hat = u/u0, alpha = w/u0, q_hat = q c/2u0, theta]",
+                      "t_hat = 2 u0 t / c", a.modes.longitudinal, a.longitudinal_approximations);
+  s += ModesBlockText("lateral  [beta = v/u0, p_hat = p b/2u0, r_hat = r b/2u0, phi, psi; y_E_hat]",
+                      "t_hat = 2 u0 t / b", a.modes.lateral, a.lateral_approximations);
   return s;
 }
 
