@@ -29,7 +29,7 @@ set_target_properties(flightsim_cli PROPERTIES OUTPUT_NAME flightsim
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(flightsim_cli PRIVATE flightsim_cli_io flightsim CLI11::CLI11
   Threads::Threads)
-# Compiled in four unity batches: every command file includes CLI11, whose header alone costs
+# Compiled in unity batches of seven: every command file includes CLI11, whose header alone costs
 # 7 s of CPU at -O3 (its validators' objects), and the analysis headers; once per batch instead
 # of once per file takes the program from about 230 to 80 s of CPU (docs/architecture.md).
 set_target_properties(flightsim_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
