@@ -44,6 +44,22 @@ std::string InputErrorOf(const std::function<void()>& f) {
   return {};
 }
 
+// The InputError of loading data/f16.yaml with `dml_text` as its mass model (a temporary file),
+// the file's path in the message written `shown_as`.
+std::string F16WithMassModel(const std::string& dml_text, const std::string& shown_as) {
+  const std::string dml =
+      ::testing::TempDir() + "flightsim_mass_" + std::to_string(getpid()) + ".dml";
+  std::ofstream(dml) << dml_text;
+  std::string yaml = testing::FileText(testing::DataFile("f16.yaml"));
+  const std::string inertia = "daveml: F16_inertia.dml";
+  yaml.replace(yaml.find(inertia), inertia.size(), "daveml: " + dml);
+  std::string message = InputErrorOf([&] { ParseAircraft(yaml, testing::DataFile("f16.yaml")); });
+  std::remove(dml.c_str());
+  for (std::size_t at = message.find(dml); at != std::string::npos; at = message.find(dml))
+    message.replace(at, dml.size(), shown_as);
+  return message;
+}
+
 // Runs f on a thread of `stack_bytes` of stack (a Python or Dask worker may have as little as
 // a few hundred kB), rethrowing what it throws. Over the stack it dies of SIGSEGV, as the
 // reader did.
@@ -162,16 +178,8 @@ TEST(DavemlHostile, ATableOf2To64PointsIsRefusedNotWrappedToZero) {
             "huge.dml:12: griddedTableDef: table 'f' on 65536 x 65536 x 65536 x 65536 breakpoints "
             "has more than 4194304 points, the most a table may have");
   // The same through an aircraft's mass properties (and so Python's load): the error at the key.
-  const std::string dml =
-      ::testing::TempDir() + "flightsim_huge_" + std::to_string(getpid()) + ".dml";
-  std::ofstream(dml) << BigTable(4, 65536, "");
-  std::string yaml = testing::FileText(testing::DataFile("f16.yaml"));
-  const std::string inertia = "daveml: F16_inertia.dml";
-  yaml.replace(yaml.find(inertia), inertia.size(), "daveml: " + dml);
-  const std::string message =
-      InputErrorOf([&] { ParseAircraft(yaml, testing::DataFile("f16.yaml")); });
-  std::remove(dml.c_str());
-  EXPECT_NE(message.find("mass_properties.daveml: " + dml + ":12: griddedTableDef: table 'f'"),
+  const std::string message = F16WithMassModel(BigTable(4, 65536, ""), "huge.dml");
+  EXPECT_NE(message.find("mass_properties.daveml: huge.dml:12: griddedTableDef: table 'f'"),
             std::string::npos)
       << message;
   // Just over the limit on two axes (2049 x 2049 = 4,198,401 points): refused before its values
@@ -182,28 +190,18 @@ TEST(DavemlHostile, ATableOf2To64PointsIsRefusedNotWrappedToZero) {
             std::string::npos);
 }
 
-// The message of loading data/f16.yaml with its mass model's `from` text replaced by `to`.
+// The message of loading data/f16.yaml with its mass model's `from` text replaced by `to`,
+// from the key's name on.
 std::string F16WithInertiaEdited(const std::string& from, const std::string& to) {
   std::string dml_text = testing::FileText(testing::DataFile("F16_inertia.dml"));
   const std::size_t at = dml_text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   if (at == std::string::npos) return {};
   dml_text.replace(at, from.size(), to);
-  const std::string dml =
-      ::testing::TempDir() + "flightsim_inertia_" + std::to_string(getpid()) + ".dml";
-  std::ofstream(dml) << dml_text;
-  std::string yaml = testing::FileText(testing::DataFile("f16.yaml"));
-  const std::string inertia = "daveml: F16_inertia.dml";
-  yaml.replace(yaml.find(inertia), inertia.size(), "daveml: " + dml);
-  const std::string message =
-      InputErrorOf([&] { ParseAircraft(yaml, testing::DataFile("f16.yaml")); });
-  std::remove(dml.c_str());
-  const std::size_t key = message.find("mass_properties.outputs: ");
-  if (key == std::string::npos) return message;
-  std::string what = message.substr(key + 25);
-  const std::size_t path = what.find(dml);
-  if (path != std::string::npos) what.replace(path, dml.size(), "F16_inertia.dml");
-  return what;
+  const std::string message = F16WithMassModel(dml_text, "F16_inertia.dml");
+  const std::string key = "mass_properties.outputs: ";
+  const std::size_t k = message.find(key);
+  return k == std::string::npos ? message : message.substr(k + key.size());
 }
 
 TEST(DavemlHostile, AMassModelsOutputsAreFiniteAndInTheFilesOwnRanges) {
