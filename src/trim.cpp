@@ -193,6 +193,7 @@ struct Solve {
   bool converged;
   int iterations;
   ceres::TerminationType termination;
+  bool stalled = false;  // stopped by StallOnALimit
 };
 
 // Stops a bounded solve that creeps to a minimum of positive cost on a limit, where no trim is
@@ -201,6 +202,9 @@ struct Solve {
 // most d_k q / (1 - q). It stops when three steps in a row shrink so (q < 0.9) and the cost less
 // all that is still more than half the cost and above kStalledCost (|r| ~ 1e-4, 1e6 times a
 // trim's): a descent to zero (a trim) never passes, its floor so estimated is about 0.
+// A stall is only a shortcut: Trim takes it as "no trim inside the limits" only where the free
+// solve then finds the trim past a limit, and otherwise runs the bounded search again without it
+// (a slow descent that looked like a stall, the JSBSim minisgs's glide at 50 KCAS).
 class StallOnALimit : public ceres::IterationCallback {
  public:
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& it) override {
@@ -224,7 +228,7 @@ class StallOnALimit : public ceres::IterationCallback {
 };
 
 Solve RunSolver(const Aircraft& ac, const Environment& env, const TrimSetting& s, Unknowns z,
-                bool bounded) {
+                bool bounded, bool stop_at_stall) {
   SilenceSolverLogging();
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
@@ -262,7 +266,7 @@ Solve RunSolver(const Aircraft& ac, const Environment& env, const TrimSetting& s
   options.logging_type = ceres::SILENT;
   options.minimizer_progress_to_stdout = false;
   StallOnALimit stall;
-  if (bounded) options.callbacks.push_back(&stall);
+  if (bounded && stop_at_stall) options.callbacks.push_back(&stall);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   const double fresh = FreshCost(Residuals(ac, env, s, z));
@@ -270,7 +274,8 @@ Solve RunSolver(const Aircraft& ac, const Environment& env, const TrimSetting& s
   const ceres::TerminationType termination =
       stall.stalled ? ceres::CONVERGENCE : summary.termination_type;
   const bool converged = termination == ceres::CONVERGENCE && fresh < kConvergedCost;
-  return {z, fresh, converged, static_cast<int>(summary.iterations.size()), termination};
+  return {z,           fresh,        converged, static_cast<int>(summary.iterations.size()),
+          termination, stall.stalled};
 }
 
 // A glide: the fixed throttle checked against its limits, and the flight-path angle left to the
@@ -448,22 +453,32 @@ TrimResult Trim(const Aircraft& ac, const TrimRequest& req) {
   // Bounded solves from the physical guess and, where the solver stalled away from every limit
   // (a local minimum, not a limit), from two fixed alternatives.
   const Unknowns guess = InitialGuess(ac, fc, s);
-  Solve best{guess, std::numeric_limits<double>::infinity(), false, 0, ceres::FAILURE};
-  for (double alpha_shift : {0.0, 0.1, -0.05}) {
-    Unknowns start = guess;
-    start[kAlpha] += alpha_shift;
-    start[kPitch] += alpha_shift;
-    const Solve sol = RunSolver(ac, env, s, start, /*bounded=*/true);
-    if (sol.converged || (!best.converged && sol.cost < best.cost)) best = sol;
-    if (best.converged || !AtLimits(ac, s, best.z).empty()) break;
-  }
+  const auto bounded_search = [&](bool stop_at_stall) {
+    Solve best{guess, std::numeric_limits<double>::infinity(), false, 0, ceres::FAILURE};
+    for (double alpha_shift : {0.0, 0.1, -0.05}) {
+      Unknowns start = guess;
+      start[kAlpha] += alpha_shift;
+      start[kPitch] += alpha_shift;
+      const Solve sol = RunSolver(ac, env, s, start, /*bounded=*/true, stop_at_stall);
+      if (sol.converged || (!best.converged && sol.cost < best.cost)) best = sol;
+      if (best.converged || !AtLimits(ac, s, best.z).empty()) break;
+    }
+    return best;
+  };
+  // First with the stall stop: where the limits leave no trim, the free solve then says by how
+  // much without the bounded solve's slow creep to its limit.
+  Solve best = bounded_search(/*stop_at_stall=*/true);
   if (!best.converged) {
     // No trim inside the limits: find out whether one exists outside them, to say by how much.
-    const std::string stopped_at = AtLimits(ac, s, best.z);
-    const Solve free = RunSolver(ac, env, s, guess, /*bounded=*/false);
+    const Solve free = RunSolver(ac, env, s, guess, /*bounded=*/false, /*stop_at_stall=*/false);
     if (free.converged) {
       if (auto why = LimitViolation(ac, s, free.z)) throw NoSolutionError("no trim: " + *why);
     }
+    // A stall no limit explains (a slow descent to a trim): the bounded search again, to its end.
+    if (best.stalled) best = bounded_search(/*stop_at_stall=*/false);
+  }
+  if (!best.converged) {
+    const std::string stopped_at = AtLimits(ac, s, best.z);
     const std::array<double, kUnknowns> r = Residuals(ac, env, s, best.z);
     int worst = 0;  // the largest residual, a non-finite one first
     const auto size = [](double v) { return std::isfinite(v) ? std::abs(v) : HUGE_VAL; };

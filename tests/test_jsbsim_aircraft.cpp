@@ -192,6 +192,25 @@ TEST(JsbsimAircraft, C172xTrimsAsJsbsimDoes) {
   EXPECT_GT(op.trim->aileron, 0.0);
 }
 
+// The minisgs glides at 50 KCAS, 5,000 ft: its bounded trim solve descends slowly enough to look
+// like a stall on a limit (StallOnALimit, src/trim.cpp); the free solve finds no trim past a
+// limit, so the bounded search runs again to its end and finds the glide (a regression: this
+// point was "no trim: did not converge" with the stall taken as final).
+TEST(JsbsimAircraft, MinisgsGlidesAt50KcasThoughItsSolveLooksStalled) {
+  REQUIRE_JSBSIM(root);
+  const Aircraft ac = LoadAircraft(AircraftFile(root, "minisgs")).aircraft;
+  TrimRequest r;
+  Condition c;
+  c.altitude = 1524;
+  c.speed = TrueAirspeedFromCalibrated(50 * 1852.0 / 3600.0, Isa(1524.0));
+  r.condition = c;
+  r.glide = true;
+  const OperatingPoint op = TrimAt(ac, r);
+  ASSERT_TRUE(op.trim);
+  EXPECT_LT(op.trim->residual, 1e-6);  // an equilibrium (the trim's own measure)
+  EXPECT_LT(op.condition.gamma, 0.0);  // a glide descends
+}
+
 // The 737 (turbines, symmetric) trims level at 5,000 ft and 250 KCAS and gives named modes.
 TEST(JsbsimAircraft, Boeing737TrimsLevelAndGivesModes) {
   REQUIRE_JSBSIM(root);
