@@ -93,8 +93,12 @@ ModesAnalysis AnalyzeModes(const Aircraft& aircraft, const OperatingPoint& op, A
   a.condition = op.condition;
   a.trim = op.trim;
   a.linear = LinearModelAt(aircraft, op, axes, AxesRule::kModelsOwn);
-  RequireDecoupledBlocks(a.linear);
+  a.coupling = LongitudinalLateralCoupling(a.linear);
+  const bool symmetric_flight =
+      !a.trim || a.trim->kind == TrimKind::kStraight || a.trim->kind == TrimKind::kPullUp;
+  if (!symmetric_flight) RequireDecoupledBlocks(a.linear);
   a.modes = Modes(a.linear);
+  if (a.coupling > kDecoupledBlocksTolerance) PairWithCoupledModel(a.linear, a.modes);
   a.derivatives = DerivativesAt(aircraft, op).nondimensional;
   a.longitudinal_approximations = LongitudinalApproximations(*a.derivatives, a.linear.reference);
   a.n_alpha = LoadFactorPerAlpha(*a.derivatives, a.linear.reference);

@@ -62,6 +62,8 @@ void CheckBlock(const Checker& check, const std::string& f, const BlockModes& b)
     CheckFigures(check, m + ".nondimensional", b.modes[i].nondimensional);
     for (const EigenvectorComponent& c : b.modes[i].eigenvector)
       check(m + ".eigenvector." + c.state, c.value);
+    if (b.modes[i].coupled_eigenvalue)
+      check(m + ".coupled_eigenvalue", *b.modes[i].coupled_eigenvalue);
   }
 }
 

@@ -5,10 +5,13 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
 #include "flightsim/errors.hpp"
+#include "flightsim/format.hpp"
+#include "flightsim/linearize.hpp"
 
 namespace flightsim {
 
@@ -251,6 +254,47 @@ BlockModes LateralModes(const LateralModel& model, const ReferenceFlight& ref) {
 AircraftModes Modes(const LinearizedAircraft& linear) {
   return {LongitudinalModes(linear.longitudinal, linear.reference),
           LateralModes(linear.lateral, linear.reference)};
+}
+
+void PairWithCoupledModel(const LinearizedAircraft& linear, AircraftModes& modes) {
+  constexpr int kStates[8] = {kU, kW, kQ, kTheta, kV, kP, kR, kPhi};
+  Eigen::Matrix<double, 8, 8> A;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j) A(i, j) = (*linear.A_full)(kStates[i], kStates[j]);
+  const Eigen::Matrix<std::complex<double>, 8, 1> coupled =
+      Eigen::EigenSolver<Eigen::Matrix<double, 8, 8>>(A, false).eigenvalues();
+  Eigen::Matrix<std::complex<double>, 8, 1> blocks;
+  blocks << modes.longitudinal.eigenvalues, modes.lateral.eigenvalues;
+  const auto nearest = [](const auto& roots, std::complex<double> z) {
+    int best = 0;
+    for (int k = 1; k < static_cast<int>(roots.size()); ++k)
+      if (std::abs(roots[k] - z) < std::abs(roots[best] - z)) best = k;
+    return best;
+  };
+  std::array<int, 8> partner;  // the coupled root each block root becomes
+  partner.fill(-1);
+  for (int k = 0; k < 8; ++k) {
+    const int b = nearest(blocks, coupled[k]);
+    const auto root = [&](int i) {
+      return FormatNumber(coupled[i].real()) + (coupled[i].imag() < 0 ? " - " : " + ") +
+             FormatNumber(std::abs(coupled[i].imag())) + "i";
+    };
+    if (partner[b] >= 0)
+      throw CoupledFlightError("modes: the coupled model's roots " + root(partner[b]) + " and " +
+                               root(k) +
+                               " are both nearest one root of the blocks: the trim couples the "
+                               "blocks (cross terms " +
+                               FormatNumber(LongitudinalLateralCoupling(linear)) +
+                               " of the blocks') so that their modes are not the aircraft's; "
+                               "`flightsim linearize` gives the coupled full model");
+    partner[b] = k;
+  }
+  for (BlockModes* block : {&modes.longitudinal, &modes.lateral}) {
+    const int offset = block == &modes.longitudinal ? 0 : 4;
+    for (Mode& m : block->modes)
+      m.coupled_eigenvalue =
+          coupled[partner[offset + nearest(block->eigenvalues, m.dimensional.eigenvalue)]];
+  }
 }
 
 void NameModes(Block block, std::vector<Mode>& modes) {

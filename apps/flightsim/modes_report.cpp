@@ -77,6 +77,10 @@ void WriteModeJson(JsonWriter& json, const Mode& m, bool brief) {
   WriteComplex(json, f.eigenvalue);
   json.Key("eigenvalue_nondimensional");
   WriteComplex(json, m.nondimensional.eigenvalue);
+  if (m.coupled_eigenvalue) {
+    json.Key("coupled_eigenvalue");
+    WriteComplex(json, *m.coupled_eigenvalue);
+  }
   json.Field("omega_n", f.omega_n)
       .Field("zeta", f.zeta)
       .Field("period", f.period)
@@ -108,7 +112,9 @@ void WriteModeJson(JsonWriter& json, const Mode& m, bool brief) {
 }
 
 void WriteModesJson(JsonWriter& json, const ModesAnalysis& a) {
-  json.Field("axes", a.linear.axes == Axes::kStability ? "stability" : "body").Key("longitudinal");
+  json.Field("axes", a.linear.axes == Axes::kStability ? "stability" : "body");
+  if (a.coupling > kDecoupledBlocksTolerance) json.Field("coupling", a.coupling);
+  json.Key("longitudinal");
   WriteBlock(json, kLongitudinalStates, a.linear.longitudinal, a.modes.longitudinal,
              a.longitudinal_approximations);
   json.Key("lateral");
@@ -190,6 +196,9 @@ std::string ModesBlockText(const char* title, const char* time_hat, const BlockM
     s += fmt::format("\n  {}\n", m.name);
     s += fmt::format("    eigenvalue       {} 1/s   (nondimensional {})\n", Root(f.eigenvalue),
                      Root(n.eigenvalue));
+    if (m.coupled_eigenvalue)
+      s += fmt::format("    coupled model    {} 1/s   (the root this mode becomes)\n",
+                       Root(*m.coupled_eigenvalue));
     s += FiguresText(f);
     s += fmt::format("    nondimensional: omega_n {:.5g}, period {}, time to {} {}\n", n.omega_n,
                      Opt(n.period, "{:.5g}"), n.time_to_half ? "half" : "double",
@@ -218,6 +227,11 @@ std::string ModesText(const ModesAnalysis& a) {
   std::string s = a.trim ? TrimText(*a.trim)
                          : "trim       none: the stability-derivative model at its reference\n";
   s += fmt::format("axes       {}\n", a.linear.axes == Axes::kStability ? "stability" : "body");
+  if (a.coupling > kDecoupledBlocksTolerance)
+    s += fmt::format(
+        "coupling   the aircraft is not symmetric: cross terms {:.3g} of the blocks' in the "
+        "full model; the modes are the blocks', each with the coupled model's root\n",
+        a.coupling);
   s += ModesBlockText("longitudinal  [u_hat = u/u0, alpha = w/u0, q_hat = q c/2u0, theta]",
                       "t_hat = 2 u0 t / c", a.modes.longitudinal, a.longitudinal_approximations);
   s += ModesBlockText("lateral  [beta = v/u0, p_hat = p b/2u0, r_hat = r b/2u0, phi, psi; y_E_hat]",

@@ -129,14 +129,20 @@ struct ModesAnalysis {
   std::optional<StabilityDerivatives> derivatives;  // nondimensional, stability axes
   std::vector<ApproximateMode> longitudinal_approximations, lateral_approximations;
   std::optional<double> n_alpha;  // load factor per radian of alpha, for the CAP
+  // LongitudinalLateralCoupling of the trim: 0 for a symmetric aircraft in symmetric flight;
+  // above kDecoupledBlocksTolerance each mode has its coupled_eigenvalue (PairWithCoupledModel).
+  double coupling = 0;
 };
 
 // LinearModelAt (AxesRule::kModelsOwn: a derivative set is analysed in its stability axes),
 // the modes, DerivativesAt's nondimensional set and the approximations of notes §5.2-5.4.
 // Throws CoupledFlightError at a coupled trim (bank, turn, sideslip): the separate blocks are
-// not the aircraft's dynamics there; NoSolutionError naming the first number of the analysis
-// that is not finite (no printer prints nan or inf). The handling-quality Levels follow from
-// HandlingQualities(analysis.modes, flying_qualities, analysis.n_alpha).
+// not the aircraft's dynamics there. An asymmetric aircraft (a propeller) in straight flight or
+// a pull-up couples them a little: the modes are the blocks', each with the coupled model's
+// root beside (PairWithCoupledModel, which throws where the two do not pair). NoSolutionError
+// naming the first number of the analysis that is not finite (no printer prints nan or inf). The
+// handling-quality Levels follow from HandlingQualities(analysis.modes, flying_qualities,
+// analysis.n_alpha).
 ModesAnalysis AnalyzeModes(const Aircraft& aircraft, const OperatingPoint& op, Axes axes);
 
 // ---------------------------------------------------------------------------------------

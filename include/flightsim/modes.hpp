@@ -51,6 +51,9 @@ struct Mode {
   // Longitudinal: u_hat = u/u0, alpha = w/u0, q_hat = q c/(2u0), theta. Lateral: beta = v/u0,
   // p_hat = p b/(2u0), r_hat = r b/(2u0), phi, psi, y_E_hat = (psi + beta)/lambda_hat (5.26).
   std::vector<EigenvectorComponent> eigenvector;
+  // Where the trim couples the blocks a little (PairWithCoupledModel): the root of the coupled
+  // model that this mode of its block becomes, 1/s. Empty where the blocks are decoupled.
+  std::optional<std::complex<double>> coupled_eigenvalue;
 };
 
 // The modes of one block.
@@ -79,6 +82,17 @@ struct AircraftModes {
   BlockModes lateral;
 };
 AircraftModes Modes(const LinearizedAircraft& linear);
+
+// An aircraft that is not symmetric (a propeller's torque, P-factor and slipstream, a twin's
+// one-sided engine-out, masses off the plane of symmetry) couples the blocks even in straight
+// flight (LongitudinalLateralCoupling > 0). The blocks then stand for the aircraft as the
+// notes' symmetric analysis does, and this says how well: each block root is paired with the
+// nearest root of the coupled model [u, w, q, theta, v, p, r, phi] (the full A without the
+// positions and psi, which the blocks leave out too) and each mode gets that root as its
+// coupled_eigenvalue. Throws CoupledFlightError where the pairing is not one to one (two of
+// the coupled roots nearest the same block root): the blocks' modes have merged or split, and
+// are not the aircraft's. Needs linear.A_full.
+void PairWithCoupledModel(const LinearizedAircraft& linear, AircraftModes& modes);
 
 // Names `modes` of one block by their roots and eigenvector content, as the blocks' own modes
 // are named (Tables 5.1-5.5): each mode's eigenvector lists the block's components by the names

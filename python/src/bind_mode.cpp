@@ -110,6 +110,9 @@ Attributes (read-only):
   block: "longitudinal" or "lateral".
   eigenvalue, eigenvalue_nondimensional: complex, 1/s and in the notes' time 2 u0 t / c
     (longitudinal) or 2 u0 t / b (lateral).
+  coupled_eigenvalue: complex, 1/s: where the aircraft is not symmetric (a propeller) and
+    its trim couples the blocks a little, the coupled model's root this mode becomes; else
+    None.
   omega_n (rad/s), zeta, period (s), time_to_half, time_to_double (s), cycles_to_half,
     cycles_to_double, log_decrement: notes eqs. (5.5)-(5.8).
   nondimensional: dict of omega_n, period, time_to_half, time_to_double in that time.
@@ -128,6 +131,10 @@ Attributes (read-only):
       .def_property_readonly(
           "eigenvalue", [](const ModeView& v) { return v.mode->dimensional.eigenvalue; },
           "The root, 1/s (complex; of a pair the one with positive imaginary part).")
+      .def_property_readonly(
+          "coupled_eigenvalue", [](const ModeView& v) { return v.mode->coupled_eigenvalue; },
+          "The coupled model's root this mode becomes (1/s, complex), where the trim couples "
+          "the blocks; else None.")
       .def_property_readonly(
           "eigenvalue_nondimensional",
           [](const ModeView& v) { return v.mode->nondimensional.eigenvalue; },

@@ -69,10 +69,13 @@ def trim(binary, xml, altitude_m, cas_mps, glider=False):
             "residual": t.get("residual")}
 
 
-def modes(binary, xml, altitude_m, cas_mps, glider=False):
+def modes(binary, xml, altitude_m, cas_mps, glider=False, flying_class=None):
+    """flightsim's modes; with a MIL-F-8785C class, their Levels in Category B (cruise)."""
     args = ["modes", xml, "--altitude", repr(altitude_m), "--cas", repr(cas_mps)]
     if glider:
         args.append("--glide")
+    if flying_class:
+        args += ["--class", flying_class, "--category", "B"]
     doc, msg = run(binary, *args)
     if doc is None:
         return {"ok": False, "message": msg}
@@ -81,6 +84,7 @@ def modes(binary, xml, altitude_m, cas_mps, glider=False):
     levels = [v.get("level") for v in doc.get("handling_qualities", {}).get("verdicts", [])]
     levels = [lv for lv in levels if lv is not None]
     return {"ok": True, "modes": names, "worst_level": max(levels) if levels else None,
+            "class": flying_class, "coupling": doc.get("coupling", 0.0),
             "verdicts": doc.get("handling_qualities", {}).get("verdicts", [])}
 
 

@@ -12,7 +12,7 @@ import time
 
 import jsbsim
 
-from . import fleet as fleet_mod
+from . import flying_classes, fleet as fleet_mod
 from . import flightsim_side, states, trim
 from . import units as U
 from .model import LoadError, Model
@@ -115,7 +115,8 @@ def cruise_modes(name, xml, tdoc, binary, glider):
     js_ok = [p["kcas"] for p in pts if effective(p)[0]["trimmed"]]
     pool = fs_ok or js_ok or [120.0]
     kcas = pool[len(pool) // 2]
-    out = flightsim_side.modes(binary, xml, tdoc["altitude_ft"] * U.FT, kcas * U.KT, glider)
+    out = flightsim_side.modes(binary, xml, tdoc["altitude_ft"] * U.FT, kcas * U.KT, glider,
+                               flying_classes.flying_class(name))
     out["kcas"] = kcas
     return out
 
@@ -304,8 +305,12 @@ def render(rows, fleet, meta):
                 notes.append((name, f"flightsim trim: {msg}"))
         md = r.get("modes", {})
         if md.get("ok"):
-            level = (f"Level {md['worst_level']}" if md["worst_level"] is not None
-                     else "no Level: a JSBSim file names no MIL-F-8785C class")
+            level = (f"class {md['class']}: Level {md['worst_level']}"
+                     if md["worst_level"] is not None else
+                     f"class {md['class']}: no verdict" if md.get("class") else
+                     "no Level: MIL-F-8785C has no class for it")
+            if md.get("coupling"):
+                level += f"; coupled {md['coupling']:.2g}"
             mdt = f"{len(md['modes'])} at {md['kcas']:g} KCAS ({level})"
         else:
             mdt = "not run"
@@ -527,8 +532,15 @@ METHOD = """## How each number is obtained
   for flightsim's positions, alphadot JSBSim's own, hold-down off) and gives JSBSim's
   `accelerations/udot-ft_sec2` … `rdot-rad_sec2` there (JSBSim's WGS84 rotating Earth: about
   1e-3 m/s² from Earth-rate and gravity terms a flat-Earth model leaves out).
-- **Modes.** `flightsim modes FILE.xml --altitude 1524 --cas V --json` at the middle speed of
-  those flightsim trims; the Level is the worst of its MIL-F-8785C verdicts.
+- **Modes.** `flightsim modes FILE.xml --altitude 1524 --cas V --class C --category B --json`
+  at the middle speed of those flightsim trims; the Level is the worst of its MIL-F-8785C
+  verdicts. A JSBSim file names no class: the harness gives each model the class
+  MIL-F-8785C §3.1.1 defines for what it is (`tools/jsbsim_compare/flying_classes.py`: I light
+  pistons, primary trainers and gliders; II medium transports; III heavy transports and
+  bombers; IV fighters, attack and advanced trainers; none for the Shuttle orbiter), flight
+  phase Category B (cruise). "coupled X" marks a model that is not symmetric (a propeller's
+  torque and slipstream): its trim couples the blocks by X (`coupling` of `flightsim modes
+  --json`), the modes are the blocks' and each also has the coupled model's root.
 """
 
 
