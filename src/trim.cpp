@@ -168,8 +168,37 @@ void SilenceSolverLogging() {
 std::array<double, kUnknowns> Residuals(const Aircraft& ac, const Environment& env,
                                         const TrimSetting& s, const Unknowns& z) {
   std::array<double, kUnknowns> r{};
-  TrimResidual{ac, env, s}(z.data(), r.data());
+  if (!TrimResidual{ac, env, s}(z.data(), r.data()))  // the model has no value here
+    r.fill(std::numeric_limits<double>::quiet_NaN());
   return r;
+}
+
+// A model without a lift slope CLa (JSBSim's or DAVE-ML's functions and tables) gives the
+// point-mass guess nothing (alpha and elevator 0, throttle 0.5 when it has no rated thrust),
+// and a solve from there can fall onto a limit where the model is flat (a piston engine's
+// thrust at full throttle) and stall. So the guess is taken from the model itself, one unknown
+// at a time by the secant of two evaluations: alpha zeroing w_dot, then the elevator q_dot,
+// then the throttle u_dot (not in a glide), each clamped to its range. An evaluation the model
+// cannot make (an engine that stops) leaves that unknown as it was.
+void GuessFromTheModel(const Aircraft& ac, const Environment& env, const TrimSetting& s,
+                       Unknowns& z) {
+  const double gamma = z[kPitch] - z[kAlpha];
+  const auto secant = [&](int unknown, int residual, double a, double b, double lo, double hi) {
+    Unknowns za = z, zb = z;
+    za[unknown] = a;
+    zb[unknown] = b;
+    if (unknown == kAlpha) za[kPitch] = a + gamma, zb[kPitch] = b + gamma;
+    const double ra = Residuals(ac, env, s, za)[residual];
+    const double rb = Residuals(ac, env, s, zb)[residual];
+    if (!std::isfinite(ra) || !std::isfinite(rb) || ra == rb) return;
+    z[unknown] = std::clamp(a - ra * (b - a) / (rb - ra), lo, hi);
+    if (unknown == kAlpha) z[kPitch] = z[kAlpha] + gamma;
+  };
+  secant(kAlpha, 2, 0.0, 0.1, -0.2, 0.3);
+  const ControlLimit& de = ac.controls[kElevator];
+  secant(kControls + kElevator, 4, std::clamp(0.0, de.min, de.max),
+         std::clamp(-0.1, de.min, de.max), de.min, de.max);
+  if (!s.glide) secant(kPathUnknown, 0, 0.5, 1.0, 0.05, 1.0);
 }
 
 // 0.5 |r|^2 of the residuals at z, or +inf when any of them is not finite.
@@ -452,7 +481,8 @@ TrimResult Trim(const Aircraft& ac, const TrimRequest& req) {
 
   // Bounded solves from the physical guess and, where the solver stalled away from every limit
   // (a local minimum, not a limit), from two fixed alternatives.
-  const Unknowns guess = InitialGuess(ac, fc, s);
+  Unknowns guess = InitialGuess(ac, fc, s);
+  if (ac.aerodynamics->CLa == 0) GuessFromTheModel(ac, env, s, guess);
   const auto bounded_search = [&](bool stop_at_stall) {
     Solve best{guess, std::numeric_limits<double>::infinity(), false, 0, ceres::FAILURE};
     for (double alpha_shift : {0.0, 0.1, -0.05}) {

@@ -157,10 +157,15 @@ TEST(CliBadNumbers, AreExitOneNamingTheFlag) {
 }
 
 // The CLI still speaks in flags (the library in API fields), and a coupled trim reached
-// without any trim flag blames none (the offset engine couples straight flight).
+// without any trim flag blames none (the offset engine couples straight flight: `modes` gives
+// the blocks' modes with the coupled roots, docs/cli/modes.md, but a transfer function of one
+// block is refused).
 TEST(CliVocabulary, MessagesNameOnlyTheFlagsGiven) {
   const std::string offset = Solvers("navion-offset-engine.yaml");
-  const CliResult r = RunCli("modes " + offset);
+  const CliResult modes = RunCli("modes " + offset);
+  EXPECT_EQ(modes.status, 0) << modes.err;
+  EXPECT_NE(modes.out.find("coupling   the aircraft is not symmetric"), std::string::npos);
+  const CliResult r = RunCli("tf " + offset + " --input elevator --output q");
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_EQ(r.err.rfind("flightsim: the decoupled longitudinal/lateral analysis needs", 0), 0u)
       << r.err;

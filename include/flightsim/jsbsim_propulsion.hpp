@@ -207,7 +207,12 @@ template <typename T>
 T PistonPower(const PistonEngine& e, const T& rpm, const T& throttle, const EngineAir<T>& a,
               bool* running) {
   const T mean_piston_speed = rpm * e.stroke_in / 360.0;
-  const T zt = (1.0 - throttle) * (1.0 - throttle) * e.z_throttle;
+  // FGPiston's throttle impedance (1 - throttle)^2 Z_throttle is its own on [0, 1], and is held
+  // at 0 (wide open) past 1: the square would mirror it there, and a trim solve that tries a
+  // throttle past its limit would find a twin of every trim at 2 - throttle (the c172x's at
+  // 0.738 and 1.262).
+  const T open = throttle < 1.0 ? 1.0 - throttle : T(0.0);
+  const T zt = open * open * e.z_throttle;
   const T ze = e.peak_mean_piston_speed_fps / mean_piston_speed;  // rpm > 0 here
   const T map = a.p_ram_pa * (ze / (ze + e.z_airbox + zt));       // TMAP settled, unboosted
   const T pmep = (map - a.p_amb_pa) * e.volumetric_efficiency;

@@ -1,5 +1,7 @@
 """OperatingPoint.modes against `flightsim modes --json`, and the poles of to_control()."""
 
+import os
+
 import numpy as np
 import pytest
 
@@ -54,6 +56,23 @@ def test_modes_of_a_derivatives_file_equal_the_cli_json(derivatives_file):
     modes, expected = analyses(derivatives_file)
     assert {m.name for m in modes} == {"short_period", "phugoid", "roll", "spiral", "dutch_roll"}
     check_against_cli(modes, expected)
+
+
+def test_asymmetric_aircraft_modes_carry_the_coupled_roots():
+    """JSBSim's c172x (its propeller makes it asymmetric): the same modes as the CLI, each
+    with the coupled model's root; a symmetric file's modes have none."""
+    jsbsim = pytest.importorskip("jsbsim")
+    path = os.path.join(jsbsim.get_default_root_dir(), "aircraft", "c172x", "c172x.xml")
+    modes = flightsim.load(path).trim(altitude=1524.0, speed=50.0).modes()
+    expected = cli_json("modes", path, "--altitude", "1524", "--speed", "50")
+    assert expected["coupling"] > 0
+    check_against_cli(modes, expected)
+    assert all(isinstance(m.coupled_eigenvalue, complex) for m in modes)
+
+
+def test_symmetric_aircraft_modes_have_no_coupled_roots(build_up_file):
+    assert all(m.coupled_eigenvalue is None
+               for m in flightsim.load(build_up_file).operating_point().modes())
 
 
 def test_body_axes_give_the_same_eigenvalues_as_the_cli(build_up_file):

@@ -1,0 +1,90 @@
+// Trims of JSBSim's piston airplanes where JSBSim's own FGTrim trims them, and the two causes
+// they had failed for: a first guess that a model of functions and tables gave nothing to
+// (GuessFromTheModel, src/trim.cpp), and FGPiston's throttle impedance mirrored past a throttle
+// of 1 (include/flightsim/jsbsim_propulsion.hpp, PistonPower).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "flightsim/aircraft_file.hpp"
+#include "flightsim/airspeed.hpp"
+#include "flightsim/analysis.hpp"
+#include "flightsim/atmosphere.hpp"
+#include "flightsim/types.hpp"
+#include "jsbsim_root.hpp"
+
+namespace flightsim {
+namespace {
+
+using testing::JsbsimRoot;
+
+Aircraft Fleet(const std::string& root, const std::string& name) {
+  return LoadAircraft(root + "/aircraft/" + name + "/" + name + ".xml").aircraft;
+}
+
+OperatingPoint LevelAt(const Aircraft& ac, double altitude, double speed) {
+  TrimRequest r;
+  Condition c;
+  c.altitude = altitude;
+  c.speed = speed;
+  r.condition = c;
+  return TrimAt(ac, r);
+}
+
+double TrueAirspeedAtKcas(double kcas, double altitude) {
+  return TrueAirspeedFromCalibrated(kcas * 1852.0 / 3600.0, Isa(altitude));
+}
+
+// JSBSim 1.3.3's FGTrim on the c172r at 70 KCAS, 5,000 ft (docs/jsbsim-fleet.md, "Trims side by
+// side"): alpha 5.920 deg, elevator -1.969 deg, throttle 0.7521. The issue's bar for alpha is
+// 0.05 deg; the difference left (0.035 deg) is the models' atmospheres and Earths (JSBSim's
+// density 6.5e-4 from the ISA's, its rotating WGS-84 Earth). Elevator 0.05 deg and throttle 0.005
+// follow from that alpha through the pitch and drag balances (dCm/dalpha over dCm/delevator is
+// about 1 here; the throttle moves 0.003 per 0.035 deg of alpha in the drag).
+TEST(JsbsimTrims, C172rTrimsWhereJsbsimDoes) {
+  const std::string root = JsbsimRoot();
+  if (root.empty()) GTEST_SKIP() << "no JSBSim aircraft (set FLIGHTSIM_JSBSIM_ROOT)";
+  const Aircraft ac = Fleet(root, "c172r");
+  const OperatingPoint op = LevelAt(ac, 1524.0, TrueAirspeedAtKcas(70, 1524.0));
+  ASSERT_TRUE(op.trim);
+  EXPECT_NEAR(op.trim->alpha / kDegToRad, 5.920, 0.05);
+  EXPECT_NEAR(op.trim->elevator / kDegToRad, -1.969, 0.05);
+  EXPECT_NEAR(op.trim->throttle, 0.7521, 0.005);
+}
+
+// The c172x's trims on either side of 50 m/s (1524 m) had parted: 0.737 of throttle at 49.9 m/s,
+// "no trim: throttle 1.26 is beyond its limit" at 50 (the first guess, alpha and elevator 0 and
+// throttle 0.5, sent the solve onto full throttle, where the engine is flat, and the free solve
+// onto the mirrored twin at 2 - 0.738). A trim is continuous in speed: 0.1 m/s moves the
+// throttle by about 0.001 (0.0094 per m/s between 49 and 51 m/s), so 0.005 is generous.
+TEST(JsbsimTrims, C172xTrimIsContinuousInSpeed) {
+  const std::string root = JsbsimRoot();
+  if (root.empty()) GTEST_SKIP() << "no JSBSim aircraft (set FLIGHTSIM_JSBSIM_ROOT)";
+  const Aircraft ac = Fleet(root, "c172x");
+  const OperatingPoint a = LevelAt(ac, 1524.0, 49.9), b = LevelAt(ac, 1524.0, 50.0);
+  ASSERT_TRUE(a.trim && b.trim);
+  EXPECT_NEAR(a.trim->throttle, b.trim->throttle, 0.005);
+  for (double v : {26.0, 40.0, 55.0, 65.0}) EXPECT_TRUE(LevelAt(ac, 1524.0, v).trim) << v;
+}
+
+// FGPiston's throttle impedance (1 - throttle)^2 Z_throttle: past a throttle of 1 the engine is
+// held wide open, so its thrust there is full throttle's (not the thrust at 2 - throttle).
+// Exact: the same numbers evaluated.
+TEST(JsbsimTrims, PistonPastFullThrottleIsFullThrottle) {
+  const std::string root = JsbsimRoot();
+  if (root.empty()) GTEST_SKIP() << "no JSBSim aircraft (set FLIGHTSIM_JSBSIM_ROOT)";
+  const Aircraft ac = Fleet(root, "c172x");
+  LoadsState s;
+  s.ambient = IsaAmbientAir(1524.0, Environment{});
+  s.v_B = Eigen::Vector3d(50.0, 0.0, 1.2);
+  const auto thrust = [&](double throttle) {
+    s.u[kThrottle] = throttle;
+    return LoadsAt(ac, s).thrust_force.x();
+  };
+  EXPECT_EQ(thrust(1.3), thrust(1.0));
+  EXPECT_GT(thrust(1.0), thrust(0.7));
+}
+
+}  // namespace
+}  // namespace flightsim
