@@ -58,10 +58,13 @@ BodyLoads LoadsAt(const Aircraft& aircraft, const LoadsState& state) {
   const AirData<double> air = ComputeAirData(state.v_B, ambient);
   AeroInputs<double> in = ComputeAeroInputs(aircraft.geometry, air, state.w_B, state.u);
   in.alphadot_hat = state.alphadot * aircraft.geometry.c / (2 * air.V);
-  const AeroCoefficients<double> c = AeroCoefficientsAt(aircraft, air, ambient, state.w_B, in);
+  JsbsimPropulsionProperties<double> engines;
+  const PropulsionLoads<double> thrust =
+      PropulsionAt(aircraft, air, ambient, state.w_B, state.u, &engines);
+  const AeroCoefficients<double> c =
+      AeroCoefficientsAt(aircraft, air, ambient, state.w_B, in, nullptr, &engines);
   const AeroLoads<double> aero =
       AeroLoadsInBodyAxes(aircraft.geometry, air.qbar * aircraft.geometry.S, air.alpha, c);
-  const PropulsionLoads<double> thrust = PropulsionAt(aircraft, air, ambient, state.w_B, state.u);
   return {aero.force_B, aero.moment_B, thrust.force_B, thrust.moment_B};
 }
 

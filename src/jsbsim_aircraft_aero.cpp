@@ -87,6 +87,7 @@ void Reader::ReadAerodynamics(Aircraft& ac) {
     aero_->inputs.push_back({slot, q});
     aero_->has_alphadot |= q == Q::kAlphadotRadSec || q == Q::kAlphadotDegSec;
     aero_->has_cl_squared |= q == Q::kClSquared;
+    aero_->reads_propulsion |= q >= Q::kPropRollMomentLbsft;
     if (q == Q::kBetadotRadSec || q == Q::kBetadotDegSec)
       warnings_.push_back(file_ +
                           ": the aerodynamics reads aero/betadot, which flightsim "

@@ -1,11 +1,14 @@
 // A JSBSim aircraft's flight controls: their components, and the surfaces' travel they allow.
 #include <algorithm>
+#include <filesystem>
 #include <iterator>
 #include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "flightsim/errors.hpp"
+#include "input_file.hpp"
 #include "jsbsim_aircraft_reader.hpp"
 
 namespace flightsim::detail::fdm_config {
@@ -62,7 +65,10 @@ void Reader::CollectComponents() {
   for (const auto& block : root_->children) {
     if (block->name != "flight_control" && block->name != "autopilot" && block->name != "system")
       continue;
-    if (block->Attribute("file") != nullptr) continue;  // not read (docs/jsbsim.md)
+    if (block->Attribute("file") != nullptr) {
+      if (block->name == "system") CollectSystemFile(*block);
+      continue;
+    }
     for (const auto& item : block->children) {
       if (item->name == "property") {
         declared_.emplace_back(item.get());
@@ -75,6 +81,45 @@ void Reader::CollectComponents() {
       } else if (item->name == "function") {
         functions_.push_back(item.get());
       }
+    }
+  }
+}
+
+// A <system file="NAME"/>, found as JSBSim's FGFCS::FindFullPathName finds it (the aircraft's
+// folder, its Systems/ and systems/, then the root's systems/, ".xml" appended: CheckPathName):
+// its components, functions and <property> declarations, kept apart from the file's own (see
+// system_definitions_). A file not found is skipped: a property only it defines stays the
+// reader's error naming the property.
+void Reader::CollectSystemFile(const Element& block) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(file_).parent_path();
+  const std::vector<std::string> folders = {
+      dir.string(), (dir / "Systems").string(), (dir / "systems").string(),
+      (dir / ".." / ".." / "systems").lexically_normal().string()};
+  const std::optional<std::string> path = jsbsim::FindEngineFile(*block.Attribute("file"), folders);
+  if (!path) return;
+  std::string text;
+  try {
+    text = detail::ReadInputFile(
+        *path, {"JSBSim system file", "a", xml::kMaxFileBytes, "a system file is a few kB of XML"});
+  } catch (const InputError& e) {
+    Fail(file_, block, e.what());
+  }
+  system_documents_.push_back(xml::ReadTree(text, *path));
+  const Element& root = *system_documents_.back();
+  if (root.name != "system") Fail(*path, root, "not a JSBSim <system> file");
+  system_files_.push_back(*path);
+  for (const auto& item : root.children) {
+    if (item->name == "property") {
+      declared_.emplace_back(item.get());
+    } else if (item->name == "channel") {
+      for (const auto& c : item->children)
+        if (IsComponent(c->name))
+          for (const std::string& p : ComponentProperties(*c))
+            system_definitions_.emplace(p, std::pair{c.get(), *path});
+    } else if (item->name == "function") {
+      system_definitions_.emplace(jsbsim::CanonicalProperty(AttributeOr(*item, "name")),
+                                  std::pair{item.get(), *path});
     }
   }
 }

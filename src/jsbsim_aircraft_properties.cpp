@@ -1,5 +1,7 @@
 // The properties flightsim supplies to a JSBSim aircraft's program: its state, its constants.
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -86,7 +88,110 @@ void Supply(jsbsim::ProgramCompiler& compiler, ProgramInputs& inputs, const std:
   inputs.emplace_back(compiler.Input(property), quantity);
 }
 
+// propulsion/engine[i]/NAME (canonical: engine 0 without its index): i and NAME, or -1.
+std::pair<int, std::string> EngineProperty(const std::string& p) {
+  static constexpr std::string_view kPrefix = "propulsion/engine";
+  if (p.compare(0, kPrefix.size(), kPrefix) != 0) return {-1, ""};
+  std::size_t at = kPrefix.size();
+  int index = 0;
+  if (at < p.size() && p[at] == '[') {
+    const std::size_t close = p.find(']', at);
+    if (close == std::string::npos || close == at + 1 || close - at > 4) return {-1, ""};
+    for (std::size_t k = at + 1; k < close; ++k) {
+      if (p[k] < '0' || p[k] > '9') return {-1, ""};
+      index = index * 10 + (p[k] - '0');
+    }
+    at = close + 1;
+  }
+  if (at >= p.size() || p[at] != '/') return {-1, ""};
+  return {index, p.substr(at + 1)};
+}
+
+// FGPropeller's properties that the aerodynamics read (FGPropeller's constructor binds them).
+constexpr std::pair<const char*, JsbsimEngineProperty> kPropellerProperties[] = {
+    {"thrust-coefficient", JsbsimEngineProperty::kThrustCoefficient},
+    {"advance-ratio", JsbsimEngineProperty::kAdvanceRatio},
+    {"prop-induced-velocity_fps", JsbsimEngineProperty::kInducedVelocityFps},
+};
+
+// FGPropulsion's moments (FGPropulsion::bind).
+constexpr NamedQuantity kPropulsionMoments[] = {
+    {"moments/l-prop-lbsft", Q::kPropRollMomentLbsft},
+    {"moments/m-prop-lbsft", Q::kPropPitchMomentLbsft},
+    {"moments/n-prop-lbsft", Q::kPropYawMomentLbsft},
+};
+
 }  // namespace
+
+// A pilot's command that the aerodynamics read (wrightFlyer1903's fcs/elevator-cmd-norm):
+// flightsim flies the surface's position, so the command is the one that gives that position
+// at steady state, the inverse of the file's component that makes the position from it, where
+// that component is an <aerosurface_scale> of the command alone over the default domain
+// [-1, 1], zero-centred, with a positive gain and no clipping (FGAerosurfaceScale::Run: Output
+// = Gain Input Range.max, or Gain Input (-Range.min) below 0): the position over its travel on
+// its side, the -norm quantity of the surface (JsbsimQuantitiesAt's NormalizedDeflection,
+// with the travel the same component gives). Else nullopt.
+std::optional<Q> Reader::CommandFromSurface(const std::string& p) const {
+  static constexpr std::pair<const char*, std::pair<const char*, Q>> kCommands[] = {
+      {"fcs/elevator-cmd-norm", {"fcs/elevator-pos-rad", Q::kElevatorNorm}},
+      {"fcs/rudder-cmd-norm", {"fcs/rudder-pos-rad", Q::kRudderNorm}},
+      {"fcs/aileron-cmd-norm", {"fcs/left-aileron-pos-rad", Q::kLeftAileronNorm}},
+  };
+  for (const auto& [command, surface] : kCommands) {
+    if (p != command) continue;
+    const auto it = producers_.find(surface.first);
+    if (it == producers_.end() || it->second->name != "aerosurface_scale") return std::nullopt;
+    const Element& c = *it->second;
+    const std::vector<const Element*> in = Children(c, "input");
+    if (in.size() != 1 || xml::Trim(in[0]->text) != command || c.Child("domain") != nullptr ||
+        c.Child("clipto") != nullptr)
+      return std::nullopt;
+    if (const Element* z = c.Child("zero_centered")) {
+      const std::string v = xml::Trim(z->text);
+      if (v == "0" || v == "false") return std::nullopt;
+    }
+    if (const Element* g = c.Child("gain")) {
+      const std::optional<double> gain = xml::ParseNumber(xml::Trim(g->text));
+      if (!gain || !(*gain > 0)) return std::nullopt;
+    }
+    return surface.second;
+  }
+  return std::nullopt;
+}
+
+// A property of the propulsion that the aerodynamics read: bound to its quantity (or a constant),
+// true; false where JSBSim would not have it either (no such engine, or not of that kind), left
+// to Compile's error.
+bool Reader::BindPropulsion(jsbsim::ProgramCompiler& compiler, const std::string& p,
+                            ProgramInputs& inputs) const {
+  for (const NamedQuantity& n : kPropulsionMoments)
+    if (p == n.property) {
+      // FGPropulsion binds them with or without engines; flightsim's propulsion is the file's.
+      Supply(compiler, inputs, p, n.quantity);
+      return true;
+    }
+  const auto [index, name] = EngineProperty(p);
+  if (index < 0 || propulsion_ == nullptr || index >= static_cast<int>(propulsion_->engines.size()))
+    return false;
+  const jsbsim::Engine& engine = propulsion_->engines[static_cast<std::size_t>(index)];
+  if (name == "reverser-angle-rad" && engine.kind == jsbsim::EngineKind::kTurbine) {
+    // FGThruster's ReverserAngle (a direct thruster's only), 0 until a command sets it: the
+    // reverser stowed, as flightsim flies (thrust cos(angle) = thrust).
+    compiler.Constant(p, 0.0);
+    return true;
+  }
+  std::optional<JsbsimEngineProperty> k;
+  if (name == "n2" && engine.kind == jsbsim::EngineKind::kTurbine) k = JsbsimEngineProperty::kN2;
+  for (const auto& [property, q] : kPropellerProperties)
+    if (name == property && engine.kind == jsbsim::EngineKind::kPiston) k = q;
+  if (!k) return false;
+  if (index >= kMaxJsbsimEngines)
+    throw InputError(file_ + ": the aerodynamics reads " + p + "; flightsim supplies the " +
+                     "engine properties of engines 0 to " + std::to_string(kMaxJsbsimEngines - 1) +
+                     " only");
+  Supply(compiler, inputs, p, JsbsimEngineQuantity(index, *k));
+  return true;
+}
 
 // The constants flightsim fixes for the whole flight: the metrics (FGAircraft::bind), the
 // weight and the configuration settings (which the file's FCS would compute from commands).
@@ -182,31 +287,54 @@ void Reader::SupplyProperties(const Aircraft& ac, jsbsim::ProgramCompiler& compi
 void Reader::BindUnresolved(jsbsim::ProgramCompiler& compiler,
                             const std::map<std::string, std::string>& refused,
                             ProgramInputs& inputs) {
-  for (const std::string& p : compiler.Unresolved()) {
-    if (const auto it = refused.find(p); it != refused.end()) throw InputError(it->second);
-    bool bound = false;
-    for (const NamedQuantity& n : kQuantities)
-      if (p == n.property && UnwrittenNorm(n.property, n.quantity)) {
-        compiler.Constant(p, 0.0);
-        warnings_.push_back(file_ + ": the aerodynamics reads " + p +
-                            ", which nothing in the file's flight controls writes; it is 0, as "
-                            "in JSBSim");
-        bound = true;
-      } else if (p == n.property) {
-        Supply(compiler, inputs, p, n.quantity);
-        bound = true;
-      }
-    if (bound) continue;
-    if (const Element* d = Declared(p)) {
-      compiler.Constant(p, xml::ParseNumber(AttributeOr(*d, "value", "0")).value_or(0.0));
-      continue;
-    }
-    if (!p.empty() && p.front() == '/') {
+  // A system file's definition brings what it reads: again until nothing new is defined.
+  for (bool defined = true; defined;) {
+    defined = false;
+    for (const std::string& p : compiler.Unresolved())
+      defined |= BindOne(compiler, refused, p, inputs);
+  }
+}
+
+// One unresolved property; true when a system file's definition of it was registered.
+bool Reader::BindOne(jsbsim::ProgramCompiler& compiler,
+                     const std::map<std::string, std::string>& refused, const std::string& p,
+                     ProgramInputs& inputs) {
+  if (const auto it = refused.find(p); it != refused.end()) throw InputError(it->second);
+  bool bound = false;
+  for (const NamedQuantity& n : kQuantities)
+    if (p == n.property && UnwrittenNorm(n.property, n.quantity)) {
       compiler.Constant(p, 0.0);
       warnings_.push_back(file_ + ": the aerodynamics reads " + p +
-                          ", a FlightGear property flightsim does not have; it is 0");
+                          ", which nothing in the file's flight controls writes; it is 0, as "
+                          "in JSBSim");
+      bound = true;
+    } else if (p == n.property) {
+      Supply(compiler, inputs, p, n.quantity);
+      bound = true;
     }
+  if (bound || BindPropulsion(compiler, p, inputs)) return false;
+  if (const std::optional<Q> q = CommandFromSurface(p)) {
+    Supply(compiler, inputs, p, *q);
+    return false;
   }
+  if (const auto it = system_definitions_.find(p); it != system_definitions_.end()) {
+    const auto& [definition, file] = it->second;
+    if (definition->name == "function")
+      compiler.Define(p, *definition, file);
+    else
+      compiler.DefineComponent(*definition, file);
+    return true;
+  }
+  if (const Element* d = Declared(p)) {
+    compiler.Constant(p, xml::ParseNumber(AttributeOr(*d, "value", "0")).value_or(0.0));
+    return false;
+  }
+  if (!p.empty() && p.front() == '/') {
+    compiler.Constant(p, 0.0);
+    warnings_.push_back(file_ + ": the aerodynamics reads " + p +
+                        ", a FlightGear property flightsim does not have; it is 0");
+  }
+  return false;
 }
 
 }  // namespace flightsim::detail::fdm_config

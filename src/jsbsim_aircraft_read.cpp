@@ -50,6 +50,7 @@ LoadedAircraft Reader::Run() {
   ac.name = AttributeOr(*root_, "name", file_);
   ac.source = file_;
   ac.files_read.push_back(file_);
+  ac.files_read.insert(ac.files_read.end(), system_files_.begin(), system_files_.end());
   ReadMetrics(ac);
   ReadPropulsion(ac);
   ReadMassBalance(ac);

@@ -62,6 +62,7 @@ class Reader {
 
   // The flight controls and the surfaces' travel (src/jsbsim_aircraft_controls.cpp).
   void CollectComponents();
+  void CollectSystemFile(const Element& block);
   Interval Reach(const std::string& property, int depth = 0) const;
   std::optional<Interval> Travel(const std::string& surface) const;
   void ReadControlLimits(Aircraft& ac);
@@ -72,6 +73,11 @@ class Reader {
                         ProgramInputs& inputs) const;
   void BindUnresolved(jsbsim::ProgramCompiler& compiler,
                       const std::map<std::string, std::string>& refused, ProgramInputs& inputs);
+  bool BindOne(jsbsim::ProgramCompiler& compiler, const std::map<std::string, std::string>& refused,
+               const std::string& p, ProgramInputs& inputs);
+  bool BindPropulsion(jsbsim::ProgramCompiler& compiler, const std::string& p,
+                      ProgramInputs& inputs) const;
+  std::optional<Q> CommandFromSurface(const std::string& p) const;
   const Element* Declared(const std::string& p) const;
   bool UnwrittenNorm(const std::string& property, Q quantity) const;
   bool NormFromRad(const std::string& property, Q quantity) const;
@@ -85,6 +91,12 @@ class Reader {
   std::vector<std::string> warnings_;
   std::vector<const Element*> components_, functions_, declared_;
   std::map<std::string, const Element*> producers_;
+  // The <system file=...> files read (their trees kept for the elements below), and their
+  // components and functions by the properties they define, with the file each is in: defined
+  // only where the aerodynamics reads a property nothing else gives (BindUnresolved).
+  std::vector<std::unique_ptr<Element>> system_documents_;
+  std::vector<std::string> system_files_;
+  std::map<std::string, std::pair<const Element*, std::string>> system_definitions_;
   std::shared_ptr<JsbsimAerodynamics> aero_ = std::make_shared<JsbsimAerodynamics>();
   std::optional<Eigen::Vector3d> aerorp_;
   std::vector<jsbsim::TankMass> tanks_;

@@ -2,6 +2,8 @@
 // (simulation) and ceres::Jet (exact Jacobians for trim and linearization).
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "flightsim/aerodynamics.hpp"
@@ -74,6 +76,54 @@ AeroLoads<T> AeroLoadsInBodyAxes(const Geometry& geo, const T& qS, const T& alph
   return loads;
 }
 
+// The thrust from the aircraft's propulsion model: its engines, a DAVE-ML model or a JSBSim
+// model's engines (every engine at flightsim's throttle, in the air `ambient`: its density
+// altitude, pressure, temperature and speed of sound, with the air data's density); `thrust` is
+// the force's x component. `read`, when given, receives what a JSBSim aerodynamics reads of the
+// JSBSim engines (zero without them).
+template <typename T>
+PropulsionLoads<T> PropulsionAt(const Aircraft& ac, const AirData<T>& air,
+                                const AmbientAir<T>& ambient, const Vector3<T>& w_B,
+                                const ControlVector<T>& u,
+                                JsbsimPropulsionProperties<T>* read = nullptr) {
+  if (ac.propulsion.jsbsim) {
+    using std::cos;
+    using std::sin;
+    const T cos_beta = cos(air.beta);
+    const jsbsim::EngineConditions<T> conditions{
+        air.mach,
+        ambient.density_altitude,
+        ambient.pressure,
+        ambient.temperature,
+        air.rho,
+        ambient.speed_of_sound,
+        Vector3<T>(air.V * cos(air.alpha) * cos_beta, air.V * sin(air.beta),
+                   air.V * sin(air.alpha) * cos_beta),
+        w_B};
+    std::array<jsbsim::EngineOutput<T>, kMaxJsbsimEngines> each;
+    const jsbsim::PropulsionLoads<T> p =
+        jsbsim::ComputePropulsionLoads(*ac.propulsion.jsbsim, conditions, u[kThrottle],
+                                       ac.propulsion.jsbsim_cg, each.data(), each.size());
+    if (read != nullptr) {
+      using JP = JsbsimEngineProperty;
+      const std::size_t n = std::min(each.size(), ac.propulsion.jsbsim->engines.size());
+      read->moment_lbsft = p.moment_B / (kJsbsimPoundForce * kJsbsimFoot);
+      for (std::size_t i = 0; i < n; ++i) {
+        auto& e = read->engines[i];
+        e[static_cast<int>(JP::kThrustCoefficient)] = each[i].thrust_coefficient;
+        e[static_cast<int>(JP::kAdvanceRatio)] = each[i].advance_ratio;
+        e[static_cast<int>(JP::kInducedVelocityFps)] = each[i].induced_velocity / kJsbsimFoot;
+        e[static_cast<int>(JP::kN2)] = each[i].n2;
+      }
+    }
+    return PropulsionLoads<T>{p.force_B, p.moment_B, p.force_B.x()};
+  }
+  if (ac.propulsion.daveml)
+    return DavemlPropulsionLoads(*ac.propulsion.daveml,
+                                 FlightQuantitiesAt(air, ambient.altitude, w_B, u));
+  return ComputePropulsion(ac.propulsion, u[kThrottle], air.rho, air.V);
+}
+
 // The aerodynamic coefficients from whichever model the aircraft's `aerodynamics` holds: the one
 // place the dynamics choose between the linear build-up, the file's tables, a DAVE-ML model and
 // a JSBSim model (the facade's variant, src/analysis_model.hpp, treats all as one nonlinear,
@@ -84,19 +134,27 @@ AeroLoads<T> AeroLoadsInBodyAxes(const Geometry& geo, const T& qS, const T& alph
 // for it).
 // `ambient` is the air the models read (the altitude, the atmosphere's state): the dynamics'
 // ISA (IsaAmbientAir), or another implementation's air for a comparison (LoadsAt).
+// `propulsion` is what a JSBSim aerodynamics reads of the engines at this state (PropulsionAt's
+// `read`); without it, such an aerodynamics has the propulsion evaluated here first.
 template <typename T>
 AeroCoefficients<T> AeroCoefficientsAt(const Aircraft& ac, const AirData<T>& air,
                                        const AmbientAir<T>& ambient, const Vector3<T>& w_B,
-                                       const AeroInputs<T>& in, bool* alphadot_matters = nullptr) {
+                                       const AeroInputs<T>& in, bool* alphadot_matters = nullptr,
+                                       const JsbsimPropulsionProperties<T>* propulsion = nullptr) {
   const Aerodynamics& a = *ac.aerodynamics;
   if (alphadot_matters != nullptr)
     *alphadot_matters = a.tables   ? a.tables->has_alphadot
                         : a.jsbsim ? a.jsbsim->has_alphadot
                                    : !a.daveml;
   if (a.tables) return TablesAeroCoefficients(*a.tables, ac.geometry, air, w_B, in);
-  if (a.jsbsim)
+  if (a.jsbsim) {
+    JsbsimPropulsionProperties<T> own;
+    if (propulsion == nullptr && a.jsbsim->reads_propulsion)
+      PropulsionAt(ac, air, ambient, w_B, in.controls, &own);
     return JsbsimAeroCoefficients(*a.jsbsim, ac.geometry, air, ambient, w_B, in,
-                                  alphadot_matters != nullptr);
+                                  alphadot_matters != nullptr,
+                                  propulsion != nullptr ? *propulsion : own);
+  }
   if (a.daveml)
     return DavemlAeroCoefficients(*a.daveml, ac.geometry,
                                   FlightQuantitiesAt(air, ambient.altitude, w_B, in.controls));
@@ -122,38 +180,6 @@ inline MachLimit MachLimitOf(const Aircraft& ac) {
                         "flight only"};
 }
 
-// The thrust from the aircraft's propulsion model: its engines, a DAVE-ML model or a JSBSim
-// model's engines (every engine at flightsim's throttle, in the air `ambient`: its density
-// altitude, pressure, temperature and speed of sound, with the air data's density); `thrust` is
-// the force's x component.
-template <typename T>
-PropulsionLoads<T> PropulsionAt(const Aircraft& ac, const AirData<T>& air,
-                                const AmbientAir<T>& ambient, const Vector3<T>& w_B,
-                                const ControlVector<T>& u) {
-  if (ac.propulsion.jsbsim) {
-    using std::cos;
-    using std::sin;
-    const T cos_beta = cos(air.beta);
-    const jsbsim::EngineConditions<T> conditions{
-        air.mach,
-        ambient.density_altitude,
-        ambient.pressure,
-        ambient.temperature,
-        air.rho,
-        ambient.speed_of_sound,
-        Vector3<T>(air.V * cos(air.alpha) * cos_beta, air.V * sin(air.beta),
-                   air.V * sin(air.alpha) * cos_beta),
-        w_B};
-    const jsbsim::PropulsionLoads<T> p = jsbsim::ComputePropulsionLoads(
-        *ac.propulsion.jsbsim, conditions, u[kThrottle], ac.propulsion.jsbsim_cg);
-    return PropulsionLoads<T>{p.force_B, p.moment_B, p.force_B.x()};
-  }
-  if (ac.propulsion.daveml)
-    return DavemlPropulsionLoads(*ac.propulsion.daveml,
-                                 FlightQuantitiesAt(air, ambient.altitude, w_B, u));
-  return ComputePropulsion(ac.propulsion, u[kThrottle], air.rho, air.V);
-}
-
 // Evaluates the model at state x, controls u. Requires aircraft.aerodynamics (the caller
 // checks: trim and simulation refuse a stability-derivative-only file at the boundary).
 template <typename T>
@@ -174,7 +200,9 @@ ModelEvaluation<T> EvaluateModel(const Aircraft& ac, const StateVector<T>& x,
   const T& V = ev.air.V;
   AeroInputs<T> in = ComputeAeroInputs(geo, ev.air, w_B, u);
 
-  const PropulsionLoads<T> thrust = PropulsionAt(ac, ev.air, ambient, w_B, u);
+  // The propulsion first: a JSBSim aerodynamics may read it (JsbsimPropulsionProperties).
+  JsbsimPropulsionProperties<T> engines;
+  const PropulsionLoads<T> thrust = PropulsionAt(ac, ev.air, ambient, w_B, u, &engines);
   const Matrix3<T> R_EB = RotationEarthFromBody(phi, theta, psi);
 
   // Everything in the translational acceleration except the aerodynamic force, notes eq. (2.21)
@@ -193,13 +221,14 @@ ModelEvaluation<T> EvaluateModel(const Aircraft& ac, const StateVector<T>& x,
   const T Vxz = sqrt(Vxz2);
   bool alphadot_matters = true;
   const AeroCoefficients<T> c0 =
-      AeroCoefficientsAt(ac, ev.air, ambient, w_B, in, &alphadot_matters);
+      AeroCoefficientsAt(ac, ev.air, ambient, w_B, in, &alphadot_matters, &engines);
   const T k_hat = geo.c / (T(2) * V);  // alphadot_hat per alphadot
   const T numerator = -qS * c0.CL * Vxz / T(m) + v_B.x() * a_rest.z() - v_B.z() * a_rest.x();
   const T slope = qS * c0.CL_alphadot_hat * k_hat * Vxz / T(m);
   ev.alphadot = numerator / (Vxz2 + slope);
   in.alphadot_hat = ev.alphadot * k_hat;
-  ev.coefficients = alphadot_matters ? AeroCoefficientsAt(ac, ev.air, ambient, w_B, in) : c0;
+  ev.coefficients =
+      alphadot_matters ? AeroCoefficientsAt(ac, ev.air, ambient, w_B, in, nullptr, &engines) : c0;
   const AeroCoefficients<T>& c = ev.coefficients;
   const T ca = cos(ev.air.alpha), sa = sin(ev.air.alpha);
 
@@ -249,8 +278,9 @@ AeroLoads<T> EvaluateLoads(const Aircraft& ac, const StateVector<T>& x, const Co
   const Vector3<T> w_B = x.template segment<3>(kP);
   AeroInputs<T> in = ComputeAeroInputs<T>(geo, air, w_B, u);
   in.alphadot_hat = alphadot * geo.c / (T(2) * air.V);
-  const AeroCoefficients<T> c = AeroCoefficientsAt(ac, air, ambient, w_B, in);
-  const PropulsionLoads<T> thrust = PropulsionAt(ac, air, ambient, w_B, u);
+  JsbsimPropulsionProperties<T> engines;
+  const PropulsionLoads<T> thrust = PropulsionAt(ac, air, ambient, w_B, u, &engines);
+  const AeroCoefficients<T> c = AeroCoefficientsAt(ac, air, ambient, w_B, in, nullptr, &engines);
   AeroLoads<T> loads = AeroLoadsInBodyAxes(geo, air.qbar * geo.S, air.alpha, c);
   loads.force_B += thrust.force_B;
   loads.moment_B += thrust.moment_B;

@@ -51,6 +51,23 @@ inline constexpr double kJsbsimRadToDeg = 57.295779513082320876;
 //   -norm = rad over the travel limit on its side; velocities/ve-kts = Vt sqrt(rho / rho0);
 //   atmosphere/T-R, P-psf and position/h-sl-ft the ambient air's (AmbientAir: the dynamics'
 //   ISA at the altitude, or JSBSim's own air in a comparison).
+// And what the aerodynamics read of the propulsion, computed before them (JSBSim's FGPropulsion
+// runs before FGAerodynamics in FGFDMExec's model order): moments/l|m|n-prop-lbsft, the sum of
+// the engines' moments about the CG in body axes (FGPropulsion::Run's vMoments, lbf ft), and per
+// propeller engine i (FGPropeller::Calculate) propulsion/engine[i]/thrust-coefficient (C_T with
+// its factor and Mach table), advance-ratio (J) and prop-induced-velocity_fps (McCormick's
+// momentum theory, Vinduced), JsbsimEngineQuantity(i, ...); per turbine i
+// propulsion/engine[i]/n2, the spool settled (FGTurbine::Run's Seek reached IdleN2 + throttle
+// (MaxN2 - IdleN2)).
+inline constexpr int kMaxJsbsimEngines = 8;  // the engines whose properties the aerodynamics read
+enum class JsbsimEngineProperty : int {
+  kThrustCoefficient,
+  kAdvanceRatio,
+  kInducedVelocityFps,
+  kN2,  // a turbine's propulsion/engine[i]/n2
+  kCount
+};
+inline constexpr int kNumJsbsimEngineProperties = static_cast<int>(JsbsimEngineProperty::kCount);
 enum class JsbsimQuantity : int {
   kQbarPsf,
   kQbarUWPsf,
@@ -102,9 +119,27 @@ enum class JsbsimQuantity : int {
   kMagRudderRad,
   kThrottleNorm,  // fcs/throttle-pos-norm (every engine)
   kClSquared,
-  kCount
+  kPropRollMomentLbsft,   // moments/l-prop-lbsft
+  kPropPitchMomentLbsft,  // moments/m-prop-lbsft
+  kPropYawMomentLbsft,    // moments/n-prop-lbsft
+  kEngineFirst,           // JsbsimEngineQuantity(0, first property)
+  kCount = kEngineFirst + kMaxJsbsimEngines * kNumJsbsimEngineProperties
 };
 inline constexpr int kNumJsbsimQuantities = static_cast<int>(JsbsimQuantity::kCount);
+
+// Engine `engine`'s (0 .. kMaxJsbsimEngines - 1) property p.
+constexpr JsbsimQuantity JsbsimEngineQuantity(int engine, JsbsimEngineProperty p) {
+  return static_cast<JsbsimQuantity>(static_cast<int>(JsbsimQuantity::kEngineFirst) +
+                                     engine * kNumJsbsimEngineProperties + static_cast<int>(p));
+}
+
+// What the aerodynamics read of the propulsion at one state, in JSBSim's units (see above); the
+// dynamics fill it from the engines (PropulsionAt in dynamics.hpp), zero without engines.
+template <typename T>
+struct JsbsimPropulsionProperties {
+  Vector3<T> moment_lbsft = Vector3<T>::Zero();
+  std::array<std::array<T, kNumJsbsimEngineProperties>, kMaxJsbsimEngines> engines{};
+};
 
 // The largest program a JSBSim aircraft evaluates in place (JsbsimWorkspace). The fleet's
 // biggest aerodynamics (the f16's, with its FCS schedules) needs under 600 slots; a slot of
@@ -143,8 +178,9 @@ struct JsbsimAerodynamics {
   double Sw_sqft = 0, bw_ft = 0, cbarw_ft = 0;
   // Travel limits of the surfaces in JSBSim's signs (rad), for the -norm properties.
   ControlLimit elevator, left_aileron, right_aileron, rudder;
-  bool has_alphadot = false;    // the program reads aero/alphadot-*
-  bool has_cl_squared = false;  // the program reads aero/cl-squared: evaluated twice
+  bool has_alphadot = false;      // the program reads aero/alphadot-*
+  bool has_cl_squared = false;    // the program reads aero/cl-squared: evaluated twice
+  bool reads_propulsion = false;  // the program reads a JsbsimPropulsionProperties quantity
   std::string file;
 };
 
@@ -161,11 +197,13 @@ T NormalizedDeflection(const T& rad, const ControlLimit& l) {
 }  // namespace detail
 
 // The properties at air data `air`, the ambient air (its altitude, temperature and pressure),
-// body rates w_B, controls u and alphadot (rad/s); cl-squared 0 (JsbsimLoads sets it).
+// body rates w_B, controls u, alphadot (rad/s) and the propulsion's properties; cl-squared 0
+// (JsbsimLoads sets it).
 template <typename T>
 JsbsimQuantities<T> JsbsimQuantitiesAt(const JsbsimAerodynamics& a, const AirData<T>& air,
                                        const AmbientAir<T>& ambient, const Vector3<T>& w_B,
-                                       const ControlVector<T>& u, const T& alphadot) {
+                                       const ControlVector<T>& u, const T& alphadot,
+                                       const JsbsimPropulsionProperties<T>& propulsion) {
   using std::abs;
   using std::cos;
   using std::sin;
@@ -230,6 +268,12 @@ JsbsimQuantities<T> JsbsimQuantitiesAt(const JsbsimAerodynamics& a, const AirDat
   set(Q::kMagRudderRad, abs(dr));
   set(Q::kThrottleNorm, u[kThrottle]);
   set(Q::kClSquared, T(0.0));
+  set(Q::kPropRollMomentLbsft, propulsion.moment_lbsft.x());
+  set(Q::kPropPitchMomentLbsft, propulsion.moment_lbsft.y());
+  set(Q::kPropYawMomentLbsft, propulsion.moment_lbsft.z());
+  for (int i = 0; i < kMaxJsbsimEngines; ++i)
+    for (int k = 0; k < kNumJsbsimEngineProperties; ++k)
+      set(JsbsimEngineQuantity(i, static_cast<JsbsimEngineProperty>(k)), propulsion.engines[i][k]);
   return q;
 }
 
@@ -323,11 +367,12 @@ template <typename T>
 AeroCoefficients<T> JsbsimAeroCoefficients(const JsbsimAerodynamics& a, const Geometry& geo,
                                            const AirData<T>& air, const AmbientAir<T>& ambient,
                                            const Vector3<T>& w_B, const AeroInputs<T>& in,
-                                           bool with_alphadot_slope) {
+                                           bool with_alphadot_slope,
+                                           const JsbsimPropulsionProperties<T>& propulsion) {
   JsbsimWorkspace<T> w;
   const T adot_per_hat = T(2) * air.V / geo.c;
-  JsbsimQuantities<T> q =
-      JsbsimQuantitiesAt(a, air, ambient, w_B, in.controls, in.alphadot_hat * adot_per_hat);
+  JsbsimQuantities<T> q = JsbsimQuantitiesAt(a, air, ambient, w_B, in.controls,
+                                             in.alphadot_hat * adot_per_hat, propulsion);
   const auto coefficients = [&](const JsbsimLoads<T>& loads) {
     const T qS = air.qbar * geo.S;
     const Vector3<T> F = loads.force * kJsbsimPoundForce / qS;

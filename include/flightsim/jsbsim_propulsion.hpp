@@ -300,6 +300,7 @@ struct EngineOutput {
   T advance_ratio;       // propulsion/engine[i]/advance-ratio
   T thrust_coefficient;  // propulsion/engine[i]/thrust-coefficient
   T induced_velocity;    // m/s, propulsion/engine[i]/prop-induced-velocity_fps in SI
+  T n2;                  // %, propulsion/engine[i]/n2 of a turbine (0 for a piston engine)
 };
 
 // One engine at throttle 0..1 (`cg_S`, structural frame, m). A turbine drives a direct thruster
@@ -320,9 +321,10 @@ EngineOutput<T> EngineAt(const Engine& e, const EngineConditions<T>& c, const T&
   using std::sqrt;
   const Vector3<T> r_B = StructuralToBody(e.thruster.location_S, cg_S).template cast<T>();  // m
   const Vector3<T> dir = e.thruster.transform_B.col(0).template cast<T>();
-  EngineOutput<T> out{T(0), Vector3<T>::Zero(), Vector3<T>::Zero(), T(0), T(0), T(0), T(0)};
+  EngineOutput<T> out{T(0), Vector3<T>::Zero(), Vector3<T>::Zero(), T(0), T(0), T(0), T(0), T(0)};
   if (e.kind == EngineKind::kTurbine) {
     out.thrust = TurbineThrust(e.turbine, c, throttle);
+    out.n2 = e.turbine.idle_n2 + throttle * (e.turbine.max_n2 - e.turbine.idle_n2);  // settled
     out.force_B = dir * out.thrust;
     out.moment_B = r_B.cross(out.force_B);
     return out;
@@ -459,14 +461,17 @@ EngineOutput<T> EngineAt(const Engine& e, const EngineConditions<T>& c, const T&
 
 // Every engine at the same throttle (0..1): the sum of the thrusters' forces and their moments
 // about the CG (`cg_S`, structural frame, m), body axes: FGForce::GetBodyForces, M = r x F.
+// The first n_each engines' outputs are also written to each[0 .. n_each - 1].
 template <typename T>
 PropulsionLoads<T> ComputePropulsionLoads(const Propulsion& p, const EngineConditions<T>& c,
-                                          const T& throttle, const Vector3<double>& cg_S) {
+                                          const T& throttle, const Vector3<double>& cg_S,
+                                          EngineOutput<T>* each = nullptr, std::size_t n_each = 0) {
   PropulsionLoads<T> loads{Vector3<T>::Zero(), Vector3<T>::Zero()};
-  for (const Engine& e : p.engines) {
-    const EngineOutput<T> o = EngineAt(e, c, throttle, cg_S);
+  for (std::size_t i = 0; i < p.engines.size(); ++i) {
+    const EngineOutput<T> o = EngineAt(p.engines[i], c, throttle, cg_S);
     loads.force_B += o.force_B;
     loads.moment_B += o.moment_B;
+    if (i < n_each) each[i] = o;
   }
   return loads;
 }

@@ -1,0 +1,245 @@
+// The JSBSim properties flightsim supplies to an aircraft's aerodynamics beyond the state
+// (src/jsbsim_aircraft_properties.cpp, include/flightsim/jsbsim_aircraft.hpp): the propulsion's
+// (FGPropeller's thrust-coefficient, advance-ratio and prop-induced-velocity_fps, FGThruster's
+// reverser-angle-rad, FGPropulsion's moments/l|m|n-prop-lbsft) and a pilot's command read
+// through the file's aerosurface_scale. Each on a probe aircraft whose axes are the property
+// itself (so the loads are its value), against JSBSim 1.3.3's own values or a hand value, and the
+// reads JSBSim would not have either as one-line errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <tuple>
+#include <utility>
+
+#include "flightsim/aircraft_file.hpp"
+#include "flightsim/analysis.hpp"
+#include "flightsim/dynamics.hpp"
+#include "flightsim/errors.hpp"
+#include "flightsim/types.hpp"
+
+namespace flightsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kLbf = 4.4482216152605;  // N, exact
+constexpr double kFt = 0.3048;            // m, exact
+constexpr double kLbfFt = kLbf * kFt;
+
+const std::string kEngines = std::string(FLIGHTSIM_TEST_DATA_DIR) + "/jsbsim_propulsion/engine";
+
+// A JSBSim root in a temporary folder: ROOT/aircraft/NAME/NAME.xml holding `body` inside
+// <fdm_config>, and ROOT/engine/ with the c172p's and 737's engine files (verbatim JSBSim 1.3.3,
+// tests/data/jsbsim_propulsion/engine). Its metrics put AERORP at the CG, so the aerodynamic
+// moments are the ROLL/PITCH/YAW sums themselves.
+std::string ProbeAircraft(const std::string& name, const std::string& body) {
+  const fs::path root = fs::temp_directory_path() / ("flightsim_jsbsim_properties_" + name);
+  fs::create_directories(root / "aircraft" / name);
+  fs::create_directories(root / "engine");
+  for (const char* f : {"eng_io320.xml", "prop_75in2f.xml", "CFM56.xml", "direct.xml"})
+    fs::copy_file(fs::path(kEngines) / f, root / "engine" / f,
+                  fs::copy_options::overwrite_existing);
+  const fs::path file = root / "aircraft" / name / (name + ".xml");
+  std::ofstream(file) << R"(<?xml version="1.0"?>
+<fdm_config name=")" << name
+                      << R"(" version="2.0" release="ALPHA">
+  <metrics>
+    <wingarea unit="FT2"> 174 </wingarea>
+    <wingspan unit="FT"> 35.8 </wingspan>
+    <chord unit="FT"> 4.9 </chord>
+    <location name="AERORP" unit="IN"> <x> 42.109982 </x> <y> -1.341105 </y> <z> 37.728378 </z>
+    </location>
+  </metrics>
+  <mass_balance>
+    <ixx unit="SLUG*FT2"> 948 </ixx> <iyy unit="SLUG*FT2"> 1346 </iyy>
+    <izz unit="SLUG*FT2"> 1967 </izz>
+    <emptywt unit="LBS"> 1700 </emptywt>
+    <location name="CG" unit="IN"> <x> 42.109982 </x> <y> -1.341105 </y> <z> 37.728378 </z>
+    </location>
+  </mass_balance>
+)" << body << "</fdm_config>\n";
+  return file.string();
+}
+
+// The c172p's engine and propeller as its file places them (c172p.xml).
+const std::string kC172pPropulsion = R"(
+  <propulsion>
+    <engine file="eng_io320">
+      <thruster file="prop_75in2f">
+        <location unit="IN"> <x> -37.7 </x> <y> 0 </y> <z> 26.6 </z> </location>
+        <orient unit="DEG"> <roll> 0 </roll> <pitch> 0 </pitch> <yaw> 0 </yaw> </orient>
+        <sense> 1 </sense>
+        <p_factor> 5 </p_factor>
+      </thruster>
+    </engine>
+  </propulsion>
+)";
+
+std::string Axis(const std::string& name, const std::string& property) {
+  return "    <axis name=\"" + name + "\"><function name=\"aero/probe/" + name + "\"><property>" +
+         property + "</property></function></axis>\n";
+}
+
+std::string ErrorOf(const std::string& file) {
+  try {
+    LoadAircraft(file);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The c172p's propeller at JSBSim 1.3.3's own state of tests/test_jsbsim_propulsion.cpp
+// (PistonPropellerEqualsJsbsimsOwn, first point: scripts/jsbsim_propulsion_compare.py, the
+// c172p frozen at Mach 0.15, 5,000 ft, throttle 0.8, mixture 1, for 60 s; JSBSim's printed
+// propulsion/engine[0]/advance-ratio, thrust-coefficient, prop-induced-velocity_fps and
+// moments/l|m|n-prop-lbsft, with the CG it printed, which the probe's CG is): the aerodynamics
+// read the very numbers JSBSim's propeller gives. Tolerances as there: 1e-8 relative against
+// the 6 to 9 printed digits; the pitch and yaw moments carry the arm from the CG, printed to
+// 1e-6 in (2 x 5e-7 in x 301.9 lbf = 2.5e-5 lbf ft).
+TEST(JsbsimProperties, PropellerPropertiesAreJsbsimsOwn) {
+  const std::string file = ProbeAircraft(
+      "propeller",
+      kC172pPropulsion + "  <aerodynamics>\n" + Axis("DRAG", "propulsion/engine/advance-ratio") +
+          Axis("SIDE", "propulsion/engine[0]/thrust-coefficient") +
+          Axis("LIFT", "propulsion/engine/prop-induced-velocity_fps") +
+          Axis("ROLL", "moments/l-prop-lbsft") + Axis("PITCH", "moments/m-prop-lbsft") +
+          Axis("YAW", "moments/n-prop-lbsft") + "  </aerodynamics>\n");
+  const Aircraft ac = LoadAircraft(file).aircraft;
+  const double psf = kLbf / (kFt * kFt), slugft3 = kLbf / kFt / (kFt * kFt * kFt);
+  LoadsState s;
+  s.ambient = {1524.0,
+               0.0,
+               500.843473790 / 1.8,
+               1760.881378369 * psf,
+               0.002048187977 * slugft3,
+               1097.094813635 * kFt};
+  s.v_B = Eigen::Vector3d(164.564222045 * kFt, 0, 0);
+  s.u[kThrottle] = 0.8;
+  const BodyLoads l = LoadsAt(ac, s);
+  // Wind axes at alpha = beta = 0: body x = -DRAG, y = SIDE, z = -LIFT.
+  EXPECT_NEAR(-l.aero_force.x() / kLbf, 0.648526683, 1e-8 * 0.648526683);
+  EXPECT_NEAR(l.aero_force.y() / kLbf, 0.058603132, 1e-8 * 0.058603132);
+  EXPECT_NEAR(-l.aero_force.z() / kLbf, 13.491497773, 1e-8 * 13.491497773);
+  EXPECT_NEAR(l.aero_moment.x() / kLbfFt, -248.776209, 1e-8 * 248.776209);
+  EXPECT_NEAR(l.aero_moment.y() / kLbfFt, 279.973194, 2.5e-5);
+  EXPECT_NEAR(l.aero_moment.z() / kLbfFt, -33.740182, 2.5e-5);
+  // And the propulsion's own moment is the one the aerodynamics read (same evaluation).
+  EXPECT_NEAR(l.thrust_moment.x(), l.aero_moment.x(), 1e-12 * std::fabs(l.thrust_moment.x()));
+}
+
+// The dynamics evaluate the propulsion first and hand it to the aerodynamics of the same state
+// (EvaluateLoads, as EvaluateModel): an aerodynamics whose roll moment is the propulsion's makes
+// the airplane's total roll moment twice the propeller's torque.
+TEST(JsbsimProperties, PropulsionIsEvaluatedBeforeTheAerodynamics) {
+  const std::string file =
+      ProbeAircraft("order", kC172pPropulsion + "  <aerodynamics>\n" +
+                                 Axis("ROLL", "moments/l-prop-lbsft") + "  </aerodynamics>\n");
+  const Aircraft ac = LoadAircraft(file).aircraft;
+  StateVector<double> x = StateVector<double>::Zero();
+  x[kU] = 50.0;
+  ControlVector<double> u = ControlVector<double>::Zero();
+  u[kThrottle] = 0.7;
+  const AeroLoads<double> loads = EvaluateLoads(ac, x, u, Environment{}, 0.0);
+  const BodyLoads parts =
+      LoadsAt(ac, 0.0, Eigen::Vector3d(50.0, 0, 0), Eigen::Vector3d::Zero(), u, 0.0);
+  // Both sums of the same two numbers: round-off only.
+  EXPECT_NEAR(loads.moment_B.x(), 2 * parts.thrust_moment.x(),
+              1e-12 * std::fabs(parts.thrust_moment.x()));
+  EXPECT_LT(parts.thrust_moment.x(), -100.0);  // the engine's torque, -Sense P / omega: sizeable
+}
+
+// A turbine's direct thruster has a reverser angle (FGThruster binds reverser-angle-rad for a
+// direct thruster only), 0 until commanded: the reverser stowed. The probe's roll sum is
+// 2 cos(angle) = 2 lbf ft, exactly.
+TEST(JsbsimProperties, DirectThrustersReverserIsStowed) {
+  const std::string file = ProbeAircraft("reverser", R"(
+  <propulsion>
+    <engine file="CFM56"> <thruster file="direct">
+      <location unit="IN"> <x> 540 </x> <y> -193 </y> <z> -40 </z> </location>
+    </thruster> </engine>
+  </propulsion>
+  <aerodynamics>
+    <axis name="ROLL"><function name="aero/probe/roll"><product><value>2</value>
+      <cos><property>propulsion/engine[0]/reverser-angle-rad</property></cos>
+    </product></function></axis>
+  </aerodynamics>
+)");
+  const Aircraft ac = LoadAircraft(file).aircraft;
+  const BodyLoads l = LoadsAt(ac, 1524.0, Eigen::Vector3d(100.0, 0, 0), Eigen::Vector3d::Zero(),
+                              ControlVector<double>::Zero(), 0.0);
+  EXPECT_NEAR(l.aero_moment.x() / kLbfFt, 2.0, 1e-14);  // a unit conversion there and back
+}
+
+// What JSBSim would not have either stays the reader's one-line error naming the property: a
+// reverser on a propeller (not a direct thruster), a second engine's property with one engine,
+// a propeller's property of a turbine.
+TEST(JsbsimProperties, PropertiesJsbsimWouldNotHaveAreErrors) {
+  const auto error = [](const std::string& name, const std::string& propulsion,
+                        const std::string& property) {
+    return ErrorOf(ProbeAircraft(
+        name, propulsion + "  <aerodynamics>\n" + Axis("ROLL", property) + "  </aerodynamics>\n"));
+  };
+  const std::string turbine = R"(
+  <propulsion>
+    <engine file="CFM56"> <thruster file="direct">
+      <location unit="IN"> <x> 540 </x> <y> 0 </y> <z> -40 </z> </location>
+    </thruster> </engine>
+  </propulsion>
+)";
+  for (const auto& [name, propulsion, property] :
+       {std::tuple{"bad1", kC172pPropulsion, std::string("propulsion/engine/reverser-angle-rad")},
+        std::tuple{"bad2", kC172pPropulsion,
+                   std::string("propulsion/engine[1]/prop-induced-velocity_fps")},
+        std::tuple{"bad3", turbine, std::string("propulsion/engine/thrust-coefficient")}}) {
+    const std::string m = error(name, propulsion, property);
+    EXPECT_NE(m.find("'" + property + "' is neither defined in the model nor supplied"),
+              std::string::npos)
+        << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+}
+
+// A pilot's command read by the aerodynamics (wrightFlyer1903's fcs/elevator-cmd-norm) is the
+// command that gives flightsim's surface position through the file's aerosurface_scale: with
+// range [-0.2, 0.4] rad, zero-centred, a position of 0.2 rad is the command 0.2 / 0.4 = 0.5 and
+// -0.1 rad is -0.1 / 0.2 = -0.5 (FGAerosurfaceScale::Run inverted). The probe's pitch sum is the
+// command itself: exact to round-off (a division, 1e-15).
+TEST(JsbsimProperties, PilotCommandIsTheInverseOfItsAerosurfaceScale) {
+  const auto fcs = [](const std::string& extra) {
+    return R"(
+  <flight_control name="probe">
+    <channel name="Pitch">
+      <aerosurface_scale name="Elevator Control">
+        <input>fcs/elevator-cmd-norm</input>
+        <range> <min> -0.2 </min> <max> 0.4 </max> </range>)" +
+           extra + R"(
+        <output>fcs/elevator-pos-rad</output>
+      </aerosurface_scale>
+    </channel>
+  </flight_control>
+  <aerodynamics>
+)" + Axis("PITCH", "fcs/elevator-cmd-norm") +
+           "  </aerodynamics>\n";
+  };
+  const Aircraft ac = LoadAircraft(ProbeAircraft("command", fcs(""))).aircraft;
+  for (const auto& [elevator, command] : {std::pair{0.2, 0.5}, std::pair{-0.1, -0.5}}) {
+    ControlVector<double> u = ControlVector<double>::Zero();
+    u[kElevator] = elevator;
+    const BodyLoads l =
+        LoadsAt(ac, 1524.0, Eigen::Vector3d(50.0, 0, 0), Eigen::Vector3d::Zero(), u, 0.0);
+    EXPECT_NEAR(l.aero_moment.y() / kLbfFt, command, 1e-15) << elevator;
+  }
+  // A scale the command does not invert to one value (clipped) is not inverted: the error.
+  const std::string m = ErrorOf(
+      ProbeAircraft("command_clipped", fcs("<clipto><min>-0.1</min><max>0.1</max></clipto>")));
+  EXPECT_NE(m.find("'fcs/elevator-cmd-norm' is neither defined in the model nor supplied"),
+            std::string::npos)
+      << m;
+}
+
+}  // namespace
+}  // namespace flightsim
