@@ -87,6 +87,7 @@ void Reader::ReadAerodynamics(Aircraft& ac) {
     aero_->inputs.push_back({slot, q});
     aero_->has_alphadot |= q == Q::kAlphadotRadSec || q == Q::kAlphadotDegSec;
     aero_->has_cl_squared |= q == Q::kClSquared;
+    aero_->has_load_factor |= q == Q::kLoadFactor;
     aero_->reads_propulsion |= q >= Q::kPropRollMomentLbsft;
     if (q == Q::kBetadotRadSec || q == Q::kBetadotDegSec)
       warnings_.push_back(file_ +
@@ -95,6 +96,8 @@ void Reader::ReadAerodynamics(Aircraft& ac) {
   }
   aero_->model = std::move(model);
   aero_->rp_from_cg_ft = jsbsim::BodyFromStructural(*aerorp_, cg_) / kJsbsimFoot;
+  // JSBSim's slugtolb (FGJSBBase.h) times the mass in slugs.
+  aero_->weight_lbs = ac.mass / kJsbsimSlug * 32.174049;
   aero_->Sw_sqft = ac.geometry.S / (kJsbsimFoot * kJsbsimFoot);
   aero_->bw_ft = ac.geometry.b / kJsbsimFoot;
   aero_->cbarw_ft = ac.geometry.c / kJsbsimFoot;

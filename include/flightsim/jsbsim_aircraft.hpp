@@ -28,7 +28,8 @@ namespace flightsim {
 // Exact SI values of JSBSim's English units.
 inline constexpr double kJsbsimFoot = 0.3048;                 // m
 inline constexpr double kJsbsimPoundForce = 4.4482216152605;  // N
-inline constexpr double kJsbsimSlugPerCubicFoot = 14.593902937206364 / (0.3048 * 0.3048 * 0.3048);
+inline constexpr double kJsbsimSlug = 14.593902937206364;     // kg
+inline constexpr double kJsbsimSlugPerCubicFoot = kJsbsimSlug / (0.3048 * 0.3048 * 0.3048);
 inline constexpr double kJsbsimPsf = kJsbsimPoundForce / (kJsbsimFoot * kJsbsimFoot);  // Pa
 inline constexpr double kJsbsimRadToDeg = 57.295779513082320876;
 
@@ -50,7 +51,11 @@ inline constexpr double kJsbsimRadToDeg = 57.295779513082320876;
 //   +aileron, elevator and rudder as flightsim's), -deg = -rad in degrees, mag- = |rad|,
 //   -norm = rad over the travel limit on its side; velocities/ve-kts = Vt sqrt(rho / rho0);
 //   atmosphere/T-R, P-psf and position/h-sl-ft the ambient air's (AmbientAir: the dynamics'
-//   ISA at the altitude, or JSBSim's own air in a comparison).
+//   ISA at the altitude, or JSBSim's own air in a comparison); velocities/vc-kts, the
+//   calibrated airspeed (FGAuxiliary::VcalibratedFromMach: the Mach number that gives the
+//   pitot's impact pressure at JSBSim's standard sea level, times its sea-level speed of
+//   sound; JsbsimCalibratedKts); aero/Re = Vt cbar / nu, nu = mu / rho with Sutherland's mu =
+//   2.26969e-8 T^1.5 / (T + 198.72) slug/(ft s), T in R (FGAtmosphere::CalculateDerived).
 // And what the aerodynamics read of the propulsion, computed before them (JSBSim's FGPropulsion
 // runs before FGAerodynamics in FGFDMExec's model order): moments/l|m|n-prop-lbsft, the sum of
 // the engines' moments about the CG in body axes (FGPropulsion::Run's vMoments, lbf ft), and per
@@ -97,6 +102,8 @@ enum class JsbsimQuantity : int {
   kVtKts,
   kMach,
   kVeKts,
+  kVcKts,     // velocities/vc-kts
+  kReynolds,  // aero/Re
   kRhoSlugsFt3,
   kTemperatureR,
   kPressurePsf,
@@ -119,6 +126,7 @@ enum class JsbsimQuantity : int {
   kMagRudderRad,
   kThrottleNorm,  // fcs/throttle-pos-norm (every engine)
   kClSquared,
+  kLoadFactor,            // forces/load-factor
   kPropRollMomentLbsft,   // moments/l-prop-lbsft
   kPropPitchMomentLbsft,  // moments/m-prop-lbsft
   kPropYawMomentLbsft,    // moments/n-prop-lbsft
@@ -180,6 +188,8 @@ struct JsbsimAerodynamics {
   ControlLimit elevator, left_aileron, right_aileron, rudder;
   bool has_alphadot = false;      // the program reads aero/alphadot-*
   bool has_cl_squared = false;    // the program reads aero/cl-squared: evaluated twice
+  bool has_load_factor = false;   // the program reads forces/load-factor: evaluated twice
+  double weight_lbs = 1;          // JSBSim's Mass slugtolb (FGAuxiliary::GetNlf)
   bool reads_propulsion = false;  // the program reads a JsbsimPropulsionProperties quantity
   std::string file;
 };
@@ -188,6 +198,39 @@ template <typename T>
 using JsbsimQuantities = std::array<T, kNumJsbsimQuantities>;
 
 namespace detail {
+// FGAuxiliary::VcalibratedFromMach (src/models/FGAuxiliary.cpp) in kt: the pitot's total
+// pressure (PitotTotalPressure: isentropic below Mach 1, Rayleigh's normal shock above), its
+// impact pressure at JSBSim's standard sea-level pressure 2116.228 psf turned back into a Mach
+// number (MachFromImpactPressure: eq. 4.12, and 10 iterations of eq. 4.17 above Mach 1),
+// times the standard sea-level speed of sound sqrt(1.4 Reng0 518.67) ft/s.
+template <typename T>
+T JsbsimCalibratedKts(const T& mach, const T& pressure_psf) {
+  using std::pow;
+  using std::sqrt;
+  constexpr double gamma = 1.4, p0 = 2116.228;
+  // Reng0 = Rstar / Mair (FGAtmosphere.h): 8.31432 J/(mol K) over 28.9645 g/mol in ft lbf/(slug R).
+  constexpr double reng0 = 8.31432 * 1000.0 / (28.9645 * 1.8 * 0.3048 * 0.3048);
+  const double a0_fps = std::sqrt(gamma * reng0 * 518.67);
+  const double fps_to_kts = 3600.0 * 0.3048 / 1852.0;
+  T pt;
+  if (mach < T(1.0)) {
+    pt = pressure_psf * pow(T(1.0) + 0.2 * mach * mach, gamma / (gamma - 1));
+  } else {
+    const double b = gamma / (gamma - 1), c = 2 * b, d = 1 / (gamma - 1);
+    const double coeff = std::pow(0.5 * (gamma + 1), b) * std::pow((gamma + 1) / (gamma - 1), d);
+    pt = pressure_psf * coeff * pow(mach, c) / pow(c * mach * mach - 1.0, d);
+  }
+  const T A = (pt - pressure_psf) / p0 + 1.0;
+  T m = sqrt(2 / (gamma - 1) * (pow(A, (gamma - 1) / gamma) - 1.0));
+  if (m > T(1.0)) {
+    const double c = 2 * gamma / (gamma - 1), d = 1 / (gamma - 1);
+    const double coeff =
+        std::pow(0.5 * (gamma + 1), -0.25 * c) * std::pow(0.5 * (gamma + 1) / gamma, -0.5 * d);
+    for (int i = 0; i < 10; ++i) m = coeff * sqrt(A * pow(1.0 - 1.0 / (c * m * m), d));
+  }
+  return m * (a0_fps * fps_to_kts);
+}
+
 // rad / its travel limit on its side (FGFCS' -norm: 1 at the maximum, -1 at the minimum).
 template <typename T>
 T NormalizedDeflection(const T& rad, const ControlLimit& l) {
@@ -197,8 +240,8 @@ T NormalizedDeflection(const T& rad, const ControlLimit& l) {
 }  // namespace detail
 
 // The properties at air data `air`, the ambient air (its altitude, temperature and pressure),
-// body rates w_B, controls u, alphadot (rad/s) and the propulsion's properties; cl-squared 0
-// (JsbsimLoads sets it).
+// body rates w_B, controls u, alphadot (rad/s) and the propulsion's properties; cl-squared and
+// the load factor 0 (JsbsimLoadsAt sets them).
 template <typename T>
 JsbsimQuantities<T> JsbsimQuantitiesAt(const JsbsimAerodynamics& a, const AirData<T>& air,
                                        const AmbientAir<T>& ambient, const Vector3<T>& w_B,
@@ -245,6 +288,11 @@ JsbsimQuantities<T> JsbsimQuantitiesAt(const JsbsimAerodynamics& a, const AirDat
   set(Q::kVtKts, air.V / (1852.0 / 3600.0));
   set(Q::kMach, air.mach);
   set(Q::kVeKts, air.V * sqrt(air.rho / kIsaRho0) / (1852.0 / 3600.0));
+  const T pressure_psf = ambient.pressure / kJsbsimPsf, temperature_r = ambient.temperature * 1.8;
+  set(Q::kVcKts, detail::JsbsimCalibratedKts(air.mach, pressure_psf));
+  using std::pow;
+  const T viscosity = 2.269690e-8 * pow(temperature_r, 1.5) / (198.72 + temperature_r);
+  set(Q::kReynolds, Vt * a.cbarw_ft / (viscosity / rho));
   set(Q::kRhoSlugsFt3, rho);
   set(Q::kTemperatureR, ambient.temperature * 1.8);
   set(Q::kPressurePsf, ambient.pressure / kJsbsimPsf);
@@ -268,6 +316,7 @@ JsbsimQuantities<T> JsbsimQuantitiesAt(const JsbsimAerodynamics& a, const AirDat
   set(Q::kMagRudderRad, abs(dr));
   set(Q::kThrottleNorm, u[kThrottle]);
   set(Q::kClSquared, T(0.0));
+  set(Q::kLoadFactor, T(0.0));
   set(Q::kPropRollMomentLbsft, propulsion.moment_lbsft.x());
   set(Q::kPropPitchMomentLbsft, propulsion.moment_lbsft.y());
   set(Q::kPropYawMomentLbsft, propulsion.moment_lbsft.z());
@@ -341,21 +390,25 @@ JsbsimLoads<T> RunJsbsimProgram(const JsbsimAerodynamics& a, const JsbsimQuantit
 }
 }  // namespace detail
 
-// The aerodynamic loads at q (its cl-squared ignored): where the program reads aero/cl-squared,
-// a first run gives the lift it is computed from, with FGAerodynamics' qbar > 1 psf guard.
+// The aerodynamic loads at q (its cl-squared and load factor ignored): where the program reads
+// aero/cl-squared or forces/load-factor, a first run gives the lift they are computed from
+// (cl-squared with FGAerodynamics' qbar > 1 psf guard; the load factor FGAuxiliary::GetNlf's
+// vFw(eLift) / (Mass slugtolb), the aerodynamic lift over the weight).
 template <typename T>
 JsbsimLoads<T> JsbsimLoadsAt(const JsbsimAerodynamics& a, JsbsimQuantities<T> q, const T& alpha,
                              const T& beta, JsbsimWorkspace<T>& w) {
   using std::cos;
   using std::sin;
   JsbsimLoads<T> loads = detail::RunJsbsimProgram(a, q, alpha, beta, w);
-  if (!a.has_cl_squared) return loads;
+  if (!a.has_cl_squared && !a.has_load_factor) return loads;
+  // The lift is -z of the body force in wind axes: sin(alpha) X - cos(alpha) Z.
+  const T lift = sin(alpha) * loads.force.x() - cos(alpha) * loads.force.z();
   const T qbar_area = q[static_cast<int>(JsbsimQuantity::kQbarArea)];
   if (q[static_cast<int>(JsbsimQuantity::kQbarPsf)] > T(1.0)) {
-    // The lift is -z of the body force in wind axes: sin(alpha) X - cos(alpha) Z.
-    const T cl = (sin(alpha) * loads.force.x() - cos(alpha) * loads.force.z()) / qbar_area;
+    const T cl = lift / qbar_area;
     q[static_cast<int>(JsbsimQuantity::kClSquared)] = cl * cl;
   }
+  q[static_cast<int>(JsbsimQuantity::kLoadFactor)] = lift / a.weight_lbs;
   return detail::RunJsbsimProgram(a, q, alpha, beta, w);
 }
 
