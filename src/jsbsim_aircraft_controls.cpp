@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iterator>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -87,9 +88,11 @@ void Reader::CollectComponents() {
 
 // A <system file="NAME"/>, found as JSBSim's FGFCS::FindFullPathName finds it (the aircraft's
 // folder, its Systems/ and systems/, then the root's systems/, ".xml" appended: CheckPathName):
-// its components, functions and <property> declarations, kept apart from the file's own (see
-// system_definitions_). A file not found is skipped: a property only it defines stays the
-// reader's error naming the property.
+// its components, functions and <property> declarations. Its components are flight controls as
+// the file's own are (JSBSim's FGFCS runs both): they give the surfaces' travel and say which
+// -norm positions are written (producers_); they are compiled where the aerodynamics reads what
+// they define and nothing else gives it (system_definitions_, BindUnresolved). A file not found
+// is skipped: a property only it defines stays the reader's error naming the property.
 void Reader::CollectSystemFile(const Element& block) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(file_).parent_path();
@@ -98,16 +101,21 @@ void Reader::CollectSystemFile(const Element& block) {
       (dir / ".." / ".." / "systems").lexically_normal().string()};
   const std::optional<std::string> path = jsbsim::FindEngineFile(*block.Attribute("file"), folders);
   if (!path) return;
-  std::string text;
+  // A file flightsim cannot read (global5000's GNCUtilities.xml declares XML entities) is left
+  // out with a warning: only what the aerodynamics reads of it would matter, and that is then
+  // the error naming the property.
   try {
-    text = detail::ReadInputFile(
+    const std::string text = detail::ReadInputFile(
         *path, {"JSBSim system file", "a", xml::kMaxFileBytes, "a system file is a few kB of XML"});
+    std::unique_ptr<Element> tree = xml::ReadTree(text, *path);
+    if (tree->name != "system") Fail(*path, *tree, "not a JSBSim <system> file");
+    system_documents_.push_back(std::move(tree));
   } catch (const InputError& e) {
-    Fail(file_, block, e.what());
+    warnings_.push_back(file_ + ":" + std::to_string(block.line) + ": <system file> not read (" +
+                        e.what() + ")");
+    return;
   }
-  system_documents_.push_back(xml::ReadTree(text, *path));
   const Element& root = *system_documents_.back();
-  if (root.name != "system") Fail(*path, root, "not a JSBSim <system> file");
   system_files_.push_back(*path);
   for (const auto& item : root.children) {
     if (item->name == "property") {
@@ -115,8 +123,10 @@ void Reader::CollectSystemFile(const Element& block) {
     } else if (item->name == "channel") {
       for (const auto& c : item->children)
         if (IsComponent(c->name))
-          for (const std::string& p : ComponentProperties(*c))
+          for (const std::string& p : ComponentProperties(*c)) {
             system_definitions_.emplace(p, std::pair{c.get(), *path});
+            producers_.emplace(p, c.get());  // the flight controls, as the file's own
+          }
     } else if (item->name == "function") {
       system_definitions_.emplace(jsbsim::CanonicalProperty(AttributeOr(*item, "name")),
                                   std::pair{item.get(), *path});

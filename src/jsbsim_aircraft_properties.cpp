@@ -303,9 +303,21 @@ bool Reader::BindOne(jsbsim::ProgramCompiler& compiler,
                      const std::map<std::string, std::string>& refused, const std::string& p,
                      ProgramInputs& inputs) {
   if (const auto it = refused.find(p); it != refused.end()) throw InputError(it->second);
+  const auto system = system_definitions_.find(p);
+  const auto define_from_system = [&]() {
+    const auto& [definition, file] = system->second;
+    if (definition->name == "function")
+      compiler.Define(p, *definition, file);
+    else
+      compiler.DefineComponent(*definition, file);
+    return true;
+  };
   bool bound = false;
   for (const NamedQuantity& n : kQuantities)
-    if (p == n.property && UnwrittenNorm(n.property, n.quantity)) {
+    if (p == n.property && NormFromRad(n.property, n.quantity) &&
+        system != system_definitions_.end()) {
+      return define_from_system();  // a system file's -norm of the -rad position (the f104's)
+    } else if (p == n.property && UnwrittenNorm(n.property, n.quantity)) {
       compiler.Constant(p, 0.0);
       warnings_.push_back(file_ + ": the aerodynamics reads " + p +
                           ", which nothing in the file's flight controls writes; it is 0, as "
@@ -320,14 +332,7 @@ bool Reader::BindOne(jsbsim::ProgramCompiler& compiler,
     Supply(compiler, inputs, p, *q);
     return false;
   }
-  if (const auto it = system_definitions_.find(p); it != system_definitions_.end()) {
-    const auto& [definition, file] = it->second;
-    if (definition->name == "function")
-      compiler.Define(p, *definition, file);
-    else
-      compiler.DefineComponent(*definition, file);
-    return true;
-  }
+  if (system != system_definitions_.end()) return define_from_system();
   if (const Element* d = Declared(p)) {
     compiler.Constant(p, xml::ParseNumber(AttributeOr(*d, "value", "0")).value_or(0.0));
     return false;
