@@ -96,8 +96,8 @@ void Reader::ReadAerodynamics(Aircraft& ac) {
   }
   aero_->model = std::move(model);
   aero_->rp_from_cg_ft = jsbsim::BodyFromStructural(*aerorp_, cg_) / kJsbsimFoot;
-  // JSBSim's slugtolb (FGJSBBase.h) times the mass in slugs.
-  aero_->weight_lbs = ac.mass / kJsbsimSlug * 32.174049;
+  // JSBSim's Mass slugtolb: the weight in lbs (inertia/weight-lbs, Reader::Constants).
+  aero_->weight_lbs = ac.mass * kGravity / kJsbsimPoundForce;
   aero_->Sw_sqft = ac.geometry.S / (kJsbsimFoot * kJsbsimFoot);
   aero_->bw_ft = ac.geometry.b / kJsbsimFoot;
   aero_->cbarw_ft = ac.geometry.c / kJsbsimFoot;

@@ -7,6 +7,7 @@
 // reads JSBSim would not have either as one-line errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,9 +16,12 @@
 #include <utility>
 
 #include "flightsim/aircraft_file.hpp"
+#include "flightsim/airspeed.hpp"
 #include "flightsim/analysis.hpp"
+#include "flightsim/atmosphere.hpp"
 #include "flightsim/dynamics.hpp"
 #include "flightsim/errors.hpp"
+#include "flightsim/jsbsim_aircraft.hpp"
 #include "flightsim/types.hpp"
 
 namespace flightsim {
@@ -239,6 +243,148 @@ TEST(JsbsimProperties, PilotCommandIsTheInverseOfItsAerosurfaceScale) {
   EXPECT_NE(m.find("'fcs/elevator-cmd-norm' is neither defined in the model nor supplied"),
             std::string::npos)
       << m;
+}
+
+// FGAuxiliary's calibrated airspeed and Reynolds number at JSBSim 1.3.3's own states: the
+// c172p (c-bar 4.9 ft) set by ic/h-sl-ft and ic/u-fps and run_ic, its printed atmosphere/P-psf,
+// T-R, rho-slugs_ft3, a-fps and velocities/vc-kts, aero/Re (15 digits; /tmp script, JSBSim's
+// Python module). Three states: subsonic low and high, and Mach 1.51, where the pitot sees a
+// normal shock (Rayleigh) and the impact pressure's Mach is iterated (FGAuxiliary::
+// MachFromImpactPressure). The probe's axes are the properties themselves. Tolerance 1e-11
+// relative: the same formulas in another order, the air data converted to SI and back.
+TEST(JsbsimProperties, CalibratedAirspeedAndReynoldsNumberAreJsbsimsOwn) {
+  const std::string file =
+      ProbeAircraft("auxiliary", "  <aerodynamics>\n" + Axis("ROLL", "velocities/vc-kts") +
+                                     Axis("PITCH", "aero/Re") + "  </aerodynamics>\n");
+  const Aircraft ac = LoadAircraft(file).aircraft;
+  struct Point {
+    double p_psf, t_r, rho, a_fps, u_fps, vc_kts, re;
+  };
+  const Point points[] = {
+      {1760.88137836953, 500.843473790188, 0.00204818797678841, 1097.09481363475, 160,
+       88.0374956754466, 4415637.65198204},
+      {973.277627054223, 447.415131775867, 0.00126726605794065, 1036.92772457599, 600,
+       265.206986823217, 11207427.6098652},
+      {629.668773034877, 411.838872948641, 0.000890689945985194, 994.848205276325, 1500,
+       607.910165814749, 21070938.8568806},
+  };
+  const double psf = kLbf / (kFt * kFt), slugft3 = kLbf / kFt / (kFt * kFt * kFt);
+  for (const Point& p : points) {
+    LoadsState s;
+    s.ambient = {1524.0, 1524.0, p.t_r / 1.8, p.p_psf * psf, p.rho * slugft3, p.a_fps * kFt};
+    s.v_B = Eigen::Vector3d(p.u_fps * kFt, 0, 0);
+    const BodyLoads l = LoadsAt(ac, s);
+    EXPECT_NEAR(l.aero_moment.x() / kLbfFt, p.vc_kts, 1e-11 * p.vc_kts) << p.u_fps;
+    EXPECT_NEAR(l.aero_moment.y() / kLbfFt, p.re, 1e-11 * p.re) << p.u_fps;
+  }
+}
+
+// forces/load-factor is the aerodynamic lift over the weight (FGAuxiliary::GetNlf): a probe
+// whose LIFT is 850 lbf and whose ROLL is the load factor, at 1700 lbs, reads 0.5 (the weight
+// through kg and back: 1e-14).
+TEST(JsbsimProperties, LoadFactorIsTheLiftOverTheWeight) {
+  const std::string file = ProbeAircraft("load_factor", R"(  <aerodynamics>
+    <axis name="LIFT"><function name="aero/probe/lift"><value>850</value></function></axis>
+)" + Axis("ROLL", "forces/load-factor") + "  </aerodynamics>\n");
+  const Aircraft ac = LoadAircraft(file).aircraft;
+  const BodyLoads l = LoadsAt(ac, 1524.0, Eigen::Vector3d(50.0, 0, 0), Eigen::Vector3d::Zero(),
+                              ControlVector<double>::Zero(), 0.0);
+  EXPECT_NEAR(l.aero_moment.x() / kLbfFt, 0.5, 1e-14);
+}
+
+// A <system file> of the aircraft's Systems/ folder (the F-4N's and f104's BLC.xml): its switch
+// is compiled because the aerodynamics reads its output, and it reads the flaps (over the
+// kinematic's 40 deg travel) and the turbine's settled N2 = 60 + throttle (100 - 60) % (the
+// CFM56's idlen2, maxn2): at flaps 20 deg (0.5 > 0.31) the BLC is on at throttle 0.9 (N2 96 >
+// 75) and off at 0.3 (N2 72). The probe's ROLL is systems/BLC/active, its PITCH the N2:
+// exact (a product and a sum of exact numbers; 1e-12 for the unit conversion).
+TEST(JsbsimProperties, SystemFileSwitchReadsFlapsAndN2) {
+  const std::string file = ProbeAircraft("blc", R"(
+  <propulsion>
+    <engine file="CFM56"> <thruster file="direct">
+      <location unit="IN"> <x> 42.109982 </x> <y> -1.341105 </y> <z> 37.728378 </z> </location>
+    </thruster> </engine>
+  </propulsion>
+  <system file="BLC"/>
+  <flight_control name="probe">
+    <channel name="Flaps">
+      <kinematic name="Flaps Control">
+        <input>fcs/flap-cmd-norm</input>
+        <traverse>
+          <setting> <position> 0 </position> <time> 0 </time> </setting>
+          <setting> <position> 40 </position> <time> 4 </time> </setting>
+        </traverse>
+        <output>fcs/flap-pos-deg</output>
+      </kinematic>
+    </channel>
+  </flight_control>
+  <aerodynamics>
+)" + Axis("ROLL", "systems/BLC/active") + Axis("PITCH", "propulsion/engine/n2") +
+                                                    "  </aerodynamics>\n");
+  const fs::path systems = fs::path(file).parent_path() / "Systems";
+  fs::create_directories(systems);
+  std::ofstream(systems / "BLC.xml") << R"(<?xml version="1.0"?>
+<system name="BLC">
+  <property>systems/BLC/active</property>
+  <channel name="Boundary Layer Control">
+    <switch name="systems/BLC/switch">
+      <default value="0"/>
+      <test logic="AND" value="1">
+        fcs/flap-pos-norm gt 0.31
+        propulsion/engine[0]/n2 gt 75.0
+      </test>
+      <output>systems/BLC/active</output>
+    </switch>
+  </channel>
+</system>
+)";
+  JsbsimOptions options;
+  options.flaps_deg = 20;
+  const LoadedAircraft loaded = LoadAircraft(file, options);
+  EXPECT_NE(std::find(loaded.aircraft.files_read.begin(), loaded.aircraft.files_read.end(),
+                      (systems / "BLC.xml").string()),
+            loaded.aircraft.files_read.end());
+  for (const auto& [throttle, active, n2] :
+       {std::tuple{0.9, 1.0, 96.0}, std::tuple{0.3, 0.0, 72.0}}) {
+    ControlVector<double> u = ControlVector<double>::Zero();
+    u[kThrottle] = throttle;
+    const BodyLoads l = LoadsAt(loaded.aircraft, 1524.0, Eigen::Vector3d(100.0, 0, 0),
+                                Eigen::Vector3d::Zero(), u, 0.0);
+    EXPECT_NEAR(l.aero_moment.x() / kLbfFt, active, 1e-12) << throttle;
+    EXPECT_NEAR(l.aero_moment.y() / kLbfFt, n2, 1e-12 * n2) << throttle;
+  }
+  // The same file without the system file: the property is the reader's error naming it.
+  fs::remove(systems / "BLC.xml");
+  const std::string m = ErrorOf(file);
+  EXPECT_NE(m.find("'systems/BLC/active' is neither defined in the model nor supplied"),
+            std::string::npos)
+      << m;
+}
+
+// The c172p (tests/data/jsbsim_propulsion, verbatim JSBSim 1.3.3), whose lift and pitching
+// moment read the propeller's induced velocity (its propwash over the wing and tail), trims
+// level at 5,000 ft and 90 KCAS through those properties (the trim's Jets carry their
+// derivatives) as JSBSim 1.3.3's own FGTrim does (docs/jsbsim-fleet.md, "Trims side by side":
+// alpha 1.286 deg, elevator 2.991 deg, throttle 0.6940). Tolerances as for the c172x
+// (tests/test_jsbsim_aircraft.cpp, C172xTrimsAsJsbsimDoes): 0.05 deg and 0.01, the gravity
+// models' difference (JSBSim's WGS-84 with J2, flightsim's standard g) moving them by about a
+// third of that (measured 0.015 deg, 0.019 deg, 0.0017).
+TEST(JsbsimProperties, C172pTrimsThroughItsPropwashAsJsbsimDoes) {
+  const Aircraft ac = LoadAircraft(std::string(FLIGHTSIM_TEST_DATA_DIR) +
+                                   "/jsbsim_propulsion/aircraft/c172p/c172p.xml")
+                          .aircraft;
+  ASSERT_TRUE(ac.aerodynamics->jsbsim->reads_propulsion);
+  TrimRequest r;
+  Condition c;
+  c.altitude = 1524;
+  c.speed = TrueAirspeedFromCalibrated(90 * 1852.0 / 3600.0, Isa(1524.0));
+  r.condition = c;
+  const OperatingPoint op = TrimAt(ac, r);
+  ASSERT_TRUE(op.trim);
+  EXPECT_NEAR(op.trim->alpha / kDegToRad, 1.286, 0.05);
+  EXPECT_NEAR(op.trim->elevator / kDegToRad, 2.991, 0.05);
+  EXPECT_NEAR(op.trim->throttle, 0.6940, 0.01);
+  EXPECT_LT(op.trim->residual, 1e-6);
 }
 
 }  // namespace
