@@ -23,6 +23,7 @@
 #include "flightsim/errors.hpp"
 #include "flightsim/jsbsim_aircraft.hpp"
 #include "flightsim/types.hpp"
+#include "jacobian_check.hpp"
 
 namespace flightsim {
 namespace {
@@ -385,6 +386,26 @@ TEST(JsbsimProperties, C172pTrimsThroughItsPropwashAsJsbsimDoes) {
   EXPECT_NEAR(op.trim->elevator / kDegToRad, 2.991, 0.05);
   EXPECT_NEAR(op.trim->throttle, 0.6940, 0.01);
   EXPECT_LT(op.trim->residual, 1e-6);
+}
+
+// The aerodynamics' dependence on the propulsion reaches the trim's and linearization's exact
+// Jacobian: the c172p's state derivative in ceres::Jet against central differences
+// (jacobian_check.hpp) at a state off every table breakpoint (V 52 m/s, alpha 0.061, beta
+// 0.023 rad, 1524 m, elevator 0.031 rad, throttle 0.73), where the propwash terms read the
+// induced velocity of the propeller's power balance (its derivative is the balance's implicit
+// one, tests/test_jsbsim_propulsion.cpp). Tolerance 1e-6 of max(1, |derivative|): the central
+// differences' truncation and the balance's 1e-13 root tolerance are far below it.
+TEST(JsbsimProperties, C172pJacobianThroughItsPropwashIsExact) {
+  const Aircraft ac = LoadAircraft(std::string(FLIGHTSIM_TEST_DATA_DIR) +
+                                   "/jsbsim_propulsion/aircraft/c172p/c172p.xml")
+                          .aircraft;
+  Environment env;
+  env.reference_altitude = 1524.0;
+  ControlVector<double> u = ControlVector<double>::Zero();
+  u[kElevator] = 0.031;
+  u[kThrottle] = 0.73;
+  testing::ExpectJetJacobianMatchesCentralDifferences(
+      ac, testing::JacobianCheckState(52.0, 0.061, 0.023, 0.0), u, env);
 }
 
 }  // namespace
