@@ -1,0 +1,412 @@
+// The JSBSim properties flightsim supplies to an aircraft's aerodynamics beyond the state
+// (src/jsbsim_aircraft_properties.cpp, include/flightsim/jsbsim_aircraft.hpp): the propulsion's
+// (FGPropeller's thrust-coefficient, advance-ratio and prop-induced-velocity_fps, FGThruster's
+// reverser-angle-rad, FGPropulsion's moments/l|m|n-prop-lbsft) and a pilot's command read
+// through the file's aerosurface_scale. Each on a probe aircraft whose axes are the property
+// itself (so the loads are its value), against JSBSim 1.3.3's own values or a hand value, and the
+// reads JSBSim would not have either as one-line errors.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <tuple>
+#include <utility>
+
+#include "flightsim/aircraft_file.hpp"
+#include "flightsim/airspeed.hpp"
+#include "flightsim/analysis.hpp"
+#include "flightsim/atmosphere.hpp"
+#include "flightsim/dynamics.hpp"
+#include "flightsim/errors.hpp"
+#include "flightsim/jsbsim_aircraft.hpp"
+#include "flightsim/types.hpp"
+#include "jacobian_check.hpp"
+
+namespace flightsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kLbf = 4.4482216152605;  // N, exact
+constexpr double kFt = 0.3048;            // m, exact
+constexpr double kLbfFt = kLbf * kFt;
+
+const std::string kEngines = std::string(FLIGHTSIM_TEST_DATA_DIR) + "/jsbsim_propulsion/engine";
+
+// A JSBSim root in a temporary folder: ROOT/aircraft/NAME/NAME.xml holding `body` inside
+// <fdm_config>, and ROOT/engine/ with the c172p's and 737's engine files (verbatim JSBSim 1.3.3,
+// tests/data/jsbsim_propulsion/engine). Its metrics put AERORP at the CG, so the aerodynamic
+// moments are the ROLL/PITCH/YAW sums themselves.
+std::string ProbeAircraft(const std::string& name, const std::string& body) {
+  const fs::path root = fs::temp_directory_path() / ("flightsim_jsbsim_properties_" + name);
+  fs::create_directories(root / "aircraft" / name);
+  fs::create_directories(root / "engine");
+  for (const char* f : {"eng_io320.xml", "prop_75in2f.xml", "CFM56.xml", "direct.xml"})
+    fs::copy_file(fs::path(kEngines) / f, root / "engine" / f,
+                  fs::copy_options::overwrite_existing);
+  const fs::path file = root / "aircraft" / name / (name + ".xml");
+  std::ofstream(file) << R"(<?xml version="1.0"?>
+<fdm_config name=")" << name
+                      << R"(" version="2.0" release="ALPHA">
+  <metrics>
+    <wingarea unit="FT2"> 174 </wingarea>
+    <wingspan unit="FT"> 35.8 </wingspan>
+    <chord unit="FT"> 4.9 </chord>
+    <location name="AERORP" unit="IN"> <x> 42.109982 </x> <y> -1.341105 </y> <z> 37.728378 </z>
+    </location>
+  </metrics>
+  <mass_balance>
+    <ixx unit="SLUG*FT2"> 948 </ixx> <iyy unit="SLUG*FT2"> 1346 </iyy>
+    <izz unit="SLUG*FT2"> 1967 </izz>
+    <emptywt unit="LBS"> 1700 </emptywt>
+    <location name="CG" unit="IN"> <x> 42.109982 </x> <y> -1.341105 </y> <z> 37.728378 </z>
+    </location>
+  </mass_balance>
+)" << body << "</fdm_config>\n";
+  return file.string();
+}
+
+// The c172p's engine and propeller as its file places them (c172p.xml).
+const std::string kC172pPropulsion = R"(
+  <propulsion>
+    <engine file="eng_io320">
+      <thruster file="prop_75in2f">
+        <location unit="IN"> <x> -37.7 </x> <y> 0 </y> <z> 26.6 </z> </location>
+        <orient unit="DEG"> <roll> 0 </roll> <pitch> 0 </pitch> <yaw> 0 </yaw> </orient>
+        <sense> 1 </sense>
+        <p_factor> 5 </p_factor>
+      </thruster>
+    </engine>
+  </propulsion>
+)";
+
+std::string Axis(const std::string& name, const std::string& property) {
+  return "    <axis name=\"" + name + "\"><function name=\"aero/probe/" + name + "\"><property>" +
+         property + "</property></function></axis>\n";
+}
+
+std::string ErrorOf(const std::string& file) {
+  try {
+    LoadAircraft(file);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The c172p's propeller at JSBSim 1.3.3's own state of tests/test_jsbsim_propulsion.cpp
+// (PistonPropellerEqualsJsbsimsOwn, first point: scripts/jsbsim_propulsion_compare.py, the
+// c172p frozen at Mach 0.15, 5,000 ft, throttle 0.8, mixture 1, for 60 s; JSBSim's printed
+// propulsion/engine[0]/advance-ratio, thrust-coefficient, prop-induced-velocity_fps and
+// moments/l|m|n-prop-lbsft, with the CG it printed, which the probe's CG is): the aerodynamics
+// read the very numbers JSBSim's propeller gives. Tolerances as there: 1e-8 relative against
+// the 6 to 9 printed digits; the pitch and yaw moments carry the arm from the CG, printed to
+// 1e-6 in (2 x 5e-7 in x 301.9 lbf = 2.5e-5 lbf ft).
+TEST(JsbsimProperties, PropellerPropertiesAreJsbsimsOwn) {
+  const std::string file = ProbeAircraft(
+      "propeller",
+      kC172pPropulsion + "  <aerodynamics>\n" + Axis("DRAG", "propulsion/engine/advance-ratio") +
+          Axis("SIDE", "propulsion/engine[0]/thrust-coefficient") +
+          Axis("LIFT", "propulsion/engine/prop-induced-velocity_fps") +
+          Axis("ROLL", "moments/l-prop-lbsft") + Axis("PITCH", "moments/m-prop-lbsft") +
+          Axis("YAW", "moments/n-prop-lbsft") + "  </aerodynamics>\n");
+  const Aircraft ac = LoadAircraft(file).aircraft;
+  const double psf = kLbf / (kFt * kFt), slugft3 = kLbf / kFt / (kFt * kFt * kFt);
+  LoadsState s;
+  s.ambient = {1524.0,
+               0.0,
+               500.843473790 / 1.8,
+               1760.881378369 * psf,
+               0.002048187977 * slugft3,
+               1097.094813635 * kFt};
+  s.v_B = Eigen::Vector3d(164.564222045 * kFt, 0, 0);
+  s.u[kThrottle] = 0.8;
+  const BodyLoads l = LoadsAt(ac, s);
+  // Wind axes at alpha = beta = 0: body x = -DRAG, y = SIDE, z = -LIFT.
+  EXPECT_NEAR(-l.aero_force.x() / kLbf, 0.648526683, 1e-8 * 0.648526683);
+  EXPECT_NEAR(l.aero_force.y() / kLbf, 0.058603132, 1e-8 * 0.058603132);
+  EXPECT_NEAR(-l.aero_force.z() / kLbf, 13.491497773, 1e-8 * 13.491497773);
+  EXPECT_NEAR(l.aero_moment.x() / kLbfFt, -248.776209, 1e-8 * 248.776209);
+  EXPECT_NEAR(l.aero_moment.y() / kLbfFt, 279.973194, 2.5e-5);
+  EXPECT_NEAR(l.aero_moment.z() / kLbfFt, -33.740182, 2.5e-5);
+  // And the propulsion's own moment is the one the aerodynamics read (same evaluation).
+  EXPECT_NEAR(l.thrust_moment.x(), l.aero_moment.x(), 1e-12 * std::fabs(l.thrust_moment.x()));
+}
+
+// The dynamics evaluate the propulsion first and hand it to the aerodynamics of the same state
+// (EvaluateLoads, as EvaluateModel): an aerodynamics whose roll moment is the propulsion's makes
+// the airplane's total roll moment twice the propeller's torque.
+TEST(JsbsimProperties, PropulsionIsEvaluatedBeforeTheAerodynamics) {
+  const std::string file =
+      ProbeAircraft("order", kC172pPropulsion + "  <aerodynamics>\n" +
+                                 Axis("ROLL", "moments/l-prop-lbsft") + "  </aerodynamics>\n");
+  const Aircraft ac = LoadAircraft(file).aircraft;
+  StateVector<double> x = StateVector<double>::Zero();
+  x[kU] = 50.0;
+  ControlVector<double> u = ControlVector<double>::Zero();
+  u[kThrottle] = 0.7;
+  const AeroLoads<double> loads = EvaluateLoads(ac, x, u, Environment{}, 0.0);
+  const BodyLoads parts =
+      LoadsAt(ac, 0.0, Eigen::Vector3d(50.0, 0, 0), Eigen::Vector3d::Zero(), u, 0.0);
+  // Both sums of the same two numbers: round-off only.
+  EXPECT_NEAR(loads.moment_B.x(), 2 * parts.thrust_moment.x(),
+              1e-12 * std::fabs(parts.thrust_moment.x()));
+  EXPECT_LT(parts.thrust_moment.x(), -100.0);  // the engine's torque, -Sense P / omega: sizeable
+}
+
+// A turbine's direct thruster has a reverser angle (FGThruster binds reverser-angle-rad for a
+// direct thruster only), 0 until commanded: the reverser stowed. The probe's roll sum is
+// 2 cos(angle) = 2 lbf ft, exactly.
+TEST(JsbsimProperties, DirectThrustersReverserIsStowed) {
+  const std::string file = ProbeAircraft("reverser", R"(
+  <propulsion>
+    <engine file="CFM56"> <thruster file="direct">
+      <location unit="IN"> <x> 540 </x> <y> -193 </y> <z> -40 </z> </location>
+    </thruster> </engine>
+  </propulsion>
+  <aerodynamics>
+    <axis name="ROLL"><function name="aero/probe/roll"><product><value>2</value>
+      <cos><property>propulsion/engine[0]/reverser-angle-rad</property></cos>
+    </product></function></axis>
+  </aerodynamics>
+)");
+  const Aircraft ac = LoadAircraft(file).aircraft;
+  const BodyLoads l = LoadsAt(ac, 1524.0, Eigen::Vector3d(100.0, 0, 0), Eigen::Vector3d::Zero(),
+                              ControlVector<double>::Zero(), 0.0);
+  EXPECT_NEAR(l.aero_moment.x() / kLbfFt, 2.0, 1e-14);  // a unit conversion there and back
+}
+
+// What JSBSim would not have either stays the reader's one-line error naming the property: a
+// reverser on a propeller (not a direct thruster), a second engine's property with one engine,
+// a propeller's property of a turbine.
+TEST(JsbsimProperties, PropertiesJsbsimWouldNotHaveAreErrors) {
+  const auto error = [](const std::string& name, const std::string& propulsion,
+                        const std::string& property) {
+    return ErrorOf(ProbeAircraft(
+        name, propulsion + "  <aerodynamics>\n" + Axis("ROLL", property) + "  </aerodynamics>\n"));
+  };
+  const std::string turbine = R"(
+  <propulsion>
+    <engine file="CFM56"> <thruster file="direct">
+      <location unit="IN"> <x> 540 </x> <y> 0 </y> <z> -40 </z> </location>
+    </thruster> </engine>
+  </propulsion>
+)";
+  for (const auto& [name, propulsion, property] :
+       {std::tuple{"bad1", kC172pPropulsion, std::string("propulsion/engine/reverser-angle-rad")},
+        std::tuple{"bad2", kC172pPropulsion,
+                   std::string("propulsion/engine[1]/prop-induced-velocity_fps")},
+        std::tuple{"bad3", turbine, std::string("propulsion/engine/thrust-coefficient")}}) {
+    const std::string m = error(name, propulsion, property);
+    EXPECT_NE(m.find("'" + property + "' is neither defined in the model nor supplied"),
+              std::string::npos)
+        << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+}
+
+// A pilot's command read by the aerodynamics (wrightFlyer1903's fcs/elevator-cmd-norm) is the
+// command that gives flightsim's surface position through the file's aerosurface_scale: with
+// range [-0.2, 0.4] rad, zero-centred, a position of 0.2 rad is the command 0.2 / 0.4 = 0.5 and
+// -0.1 rad is -0.1 / 0.2 = -0.5 (FGAerosurfaceScale::Run inverted). The probe's pitch sum is the
+// command itself: exact to round-off (a division, 1e-15).
+TEST(JsbsimProperties, PilotCommandIsTheInverseOfItsAerosurfaceScale) {
+  const auto fcs = [](const std::string& extra) {
+    return R"(
+  <flight_control name="probe">
+    <channel name="Pitch">
+      <aerosurface_scale name="Elevator Control">
+        <input>fcs/elevator-cmd-norm</input>
+        <range> <min> -0.2 </min> <max> 0.4 </max> </range>)" +
+           extra + R"(
+        <output>fcs/elevator-pos-rad</output>
+      </aerosurface_scale>
+    </channel>
+  </flight_control>
+  <aerodynamics>
+)" + Axis("PITCH", "fcs/elevator-cmd-norm") +
+           "  </aerodynamics>\n";
+  };
+  const Aircraft ac = LoadAircraft(ProbeAircraft("command", fcs(""))).aircraft;
+  for (const auto& [elevator, command] : {std::pair{0.2, 0.5}, std::pair{-0.1, -0.5}}) {
+    ControlVector<double> u = ControlVector<double>::Zero();
+    u[kElevator] = elevator;
+    const BodyLoads l =
+        LoadsAt(ac, 1524.0, Eigen::Vector3d(50.0, 0, 0), Eigen::Vector3d::Zero(), u, 0.0);
+    EXPECT_NEAR(l.aero_moment.y() / kLbfFt, command, 1e-15) << elevator;
+  }
+  // A scale the command does not invert to one value (clipped) is not inverted: the error.
+  const std::string m = ErrorOf(
+      ProbeAircraft("command_clipped", fcs("<clipto><min>-0.1</min><max>0.1</max></clipto>")));
+  EXPECT_NE(m.find("'fcs/elevator-cmd-norm' is neither defined in the model nor supplied"),
+            std::string::npos)
+      << m;
+}
+
+// FGAuxiliary's calibrated airspeed and Reynolds number at JSBSim 1.3.3's own states: the
+// c172p (c-bar 4.9 ft) set by ic/h-sl-ft and ic/u-fps and run_ic, its printed atmosphere/P-psf,
+// T-R, rho-slugs_ft3, a-fps and velocities/vc-kts, aero/Re (15 digits; /tmp script, JSBSim's
+// Python module). Three states: subsonic low and high, and Mach 1.51, where the pitot sees a
+// normal shock (Rayleigh) and the impact pressure's Mach is iterated (FGAuxiliary::
+// MachFromImpactPressure). The probe's axes are the properties themselves. Tolerance 1e-11
+// relative: the same formulas in another order, the air data converted to SI and back.
+TEST(JsbsimProperties, CalibratedAirspeedAndReynoldsNumberAreJsbsimsOwn) {
+  const std::string file =
+      ProbeAircraft("auxiliary", "  <aerodynamics>\n" + Axis("ROLL", "velocities/vc-kts") +
+                                     Axis("PITCH", "aero/Re") + "  </aerodynamics>\n");
+  const Aircraft ac = LoadAircraft(file).aircraft;
+  struct Point {
+    double p_psf, t_r, rho, a_fps, u_fps, vc_kts, re;
+  };
+  const Point points[] = {
+      {1760.88137836953, 500.843473790188, 0.00204818797678841, 1097.09481363475, 160,
+       88.0374956754466, 4415637.65198204},
+      {973.277627054223, 447.415131775867, 0.00126726605794065, 1036.92772457599, 600,
+       265.206986823217, 11207427.6098652},
+      {629.668773034877, 411.838872948641, 0.000890689945985194, 994.848205276325, 1500,
+       607.910165814749, 21070938.8568806},
+  };
+  const double psf = kLbf / (kFt * kFt), slugft3 = kLbf / kFt / (kFt * kFt * kFt);
+  for (const Point& p : points) {
+    LoadsState s;
+    s.ambient = {1524.0, 1524.0, p.t_r / 1.8, p.p_psf * psf, p.rho * slugft3, p.a_fps * kFt};
+    s.v_B = Eigen::Vector3d(p.u_fps * kFt, 0, 0);
+    const BodyLoads l = LoadsAt(ac, s);
+    EXPECT_NEAR(l.aero_moment.x() / kLbfFt, p.vc_kts, 1e-11 * p.vc_kts) << p.u_fps;
+    EXPECT_NEAR(l.aero_moment.y() / kLbfFt, p.re, 1e-11 * p.re) << p.u_fps;
+  }
+}
+
+// forces/load-factor is the aerodynamic lift over the weight (FGAuxiliary::GetNlf): a probe
+// whose LIFT is 850 lbf and whose ROLL is the load factor, at 1700 lbs, reads 0.5 (the weight
+// through kg and back: 1e-14).
+TEST(JsbsimProperties, LoadFactorIsTheLiftOverTheWeight) {
+  const std::string file = ProbeAircraft("load_factor", R"(  <aerodynamics>
+    <axis name="LIFT"><function name="aero/probe/lift"><value>850</value></function></axis>
+)" + Axis("ROLL", "forces/load-factor") + "  </aerodynamics>\n");
+  const Aircraft ac = LoadAircraft(file).aircraft;
+  const BodyLoads l = LoadsAt(ac, 1524.0, Eigen::Vector3d(50.0, 0, 0), Eigen::Vector3d::Zero(),
+                              ControlVector<double>::Zero(), 0.0);
+  EXPECT_NEAR(l.aero_moment.x() / kLbfFt, 0.5, 1e-14);
+}
+
+// A <system file> of the aircraft's Systems/ folder (the F-4N's and f104's BLC.xml): its switch
+// is compiled because the aerodynamics reads its output, and it reads the flaps (over the
+// kinematic's 40 deg travel) and the turbine's settled N2 = 60 + throttle (100 - 60) % (the
+// CFM56's idlen2, maxn2): at flaps 20 deg (0.5 > 0.31) the BLC is on at throttle 0.9 (N2 96 >
+// 75) and off at 0.3 (N2 72). The probe's ROLL is systems/BLC/active, its PITCH the N2:
+// exact (a product and a sum of exact numbers; 1e-12 for the unit conversion).
+TEST(JsbsimProperties, SystemFileSwitchReadsFlapsAndN2) {
+  const std::string file = ProbeAircraft("blc", R"(
+  <propulsion>
+    <engine file="CFM56"> <thruster file="direct">
+      <location unit="IN"> <x> 42.109982 </x> <y> -1.341105 </y> <z> 37.728378 </z> </location>
+    </thruster> </engine>
+  </propulsion>
+  <system file="BLC"/>
+  <flight_control name="probe">
+    <channel name="Flaps">
+      <kinematic name="Flaps Control">
+        <input>fcs/flap-cmd-norm</input>
+        <traverse>
+          <setting> <position> 0 </position> <time> 0 </time> </setting>
+          <setting> <position> 40 </position> <time> 4 </time> </setting>
+        </traverse>
+        <output>fcs/flap-pos-deg</output>
+      </kinematic>
+    </channel>
+  </flight_control>
+  <aerodynamics>
+)" + Axis("ROLL", "systems/BLC/active") + Axis("PITCH", "propulsion/engine/n2") +
+                                                    "  </aerodynamics>\n");
+  const fs::path systems = fs::path(file).parent_path() / "Systems";
+  fs::create_directories(systems);
+  std::ofstream(systems / "BLC.xml") << R"(<?xml version="1.0"?>
+<system name="BLC">
+  <property>systems/BLC/active</property>
+  <channel name="Boundary Layer Control">
+    <switch name="systems/BLC/switch">
+      <default value="0"/>
+      <test logic="AND" value="1">
+        fcs/flap-pos-norm gt 0.31
+        propulsion/engine[0]/n2 gt 75.0
+      </test>
+      <output>systems/BLC/active</output>
+    </switch>
+  </channel>
+</system>
+)";
+  JsbsimOptions options;
+  options.flaps_deg = 20;
+  const LoadedAircraft loaded = LoadAircraft(file, options);
+  EXPECT_NE(std::find(loaded.aircraft.files_read.begin(), loaded.aircraft.files_read.end(),
+                      (systems / "BLC.xml").string()),
+            loaded.aircraft.files_read.end());
+  for (const auto& [throttle, active, n2] :
+       {std::tuple{0.9, 1.0, 96.0}, std::tuple{0.3, 0.0, 72.0}}) {
+    ControlVector<double> u = ControlVector<double>::Zero();
+    u[kThrottle] = throttle;
+    const BodyLoads l = LoadsAt(loaded.aircraft, 1524.0, Eigen::Vector3d(100.0, 0, 0),
+                                Eigen::Vector3d::Zero(), u, 0.0);
+    EXPECT_NEAR(l.aero_moment.x() / kLbfFt, active, 1e-12) << throttle;
+    EXPECT_NEAR(l.aero_moment.y() / kLbfFt, n2, 1e-12 * n2) << throttle;
+  }
+  // The same file without the system file: the property is the reader's error naming it.
+  fs::remove(systems / "BLC.xml");
+  const std::string m = ErrorOf(file);
+  EXPECT_NE(m.find("'systems/BLC/active' is neither defined in the model nor supplied"),
+            std::string::npos)
+      << m;
+}
+
+// The c172p (tests/data/jsbsim_propulsion, verbatim JSBSim 1.3.3), whose lift and pitching
+// moment read the propeller's induced velocity (its propwash over the wing and tail), trims
+// level at 5,000 ft and 90 KCAS through those properties (the trim's Jets carry their
+// derivatives) as JSBSim 1.3.3's own FGTrim does (docs/jsbsim-fleet.md, "Trims side by side":
+// alpha 1.286 deg, elevator 2.991 deg, throttle 0.6940). Tolerances as for the c172x
+// (tests/test_jsbsim_aircraft.cpp, C172xTrimsAsJsbsimDoes): 0.05 deg and 0.01, the gravity
+// models' difference (JSBSim's WGS-84 with J2, flightsim's standard g) moving them by about a
+// third of that (measured 0.015 deg, 0.019 deg, 0.0017).
+TEST(JsbsimProperties, C172pTrimsThroughItsPropwashAsJsbsimDoes) {
+  const Aircraft ac = LoadAircraft(std::string(FLIGHTSIM_TEST_DATA_DIR) +
+                                   "/jsbsim_propulsion/aircraft/c172p/c172p.xml")
+                          .aircraft;
+  ASSERT_TRUE(ac.aerodynamics->jsbsim->reads_propulsion);
+  TrimRequest r;
+  Condition c;
+  c.altitude = 1524;
+  c.speed = TrueAirspeedFromCalibrated(90 * 1852.0 / 3600.0, Isa(1524.0));
+  r.condition = c;
+  const OperatingPoint op = TrimAt(ac, r);
+  ASSERT_TRUE(op.trim);
+  EXPECT_NEAR(op.trim->alpha / kDegToRad, 1.286, 0.05);
+  EXPECT_NEAR(op.trim->elevator / kDegToRad, 2.991, 0.05);
+  EXPECT_NEAR(op.trim->throttle, 0.6940, 0.01);
+  EXPECT_LT(op.trim->residual, 1e-6);
+}
+
+// The aerodynamics' dependence on the propulsion reaches the trim's and linearization's exact
+// Jacobian: the c172p's state derivative in ceres::Jet against central differences
+// (jacobian_check.hpp) at a state off every table breakpoint (V 52 m/s, alpha 0.061, beta
+// 0.023 rad, 1524 m, elevator 0.031 rad, throttle 0.73), where the propwash terms read the
+// induced velocity of the propeller's power balance (its derivative is the balance's implicit
+// one, tests/test_jsbsim_propulsion.cpp). Tolerance 1e-6 of max(1, |derivative|): the central
+// differences' truncation and the balance's 1e-13 root tolerance are far below it.
+TEST(JsbsimProperties, C172pJacobianThroughItsPropwashIsExact) {
+  const Aircraft ac = LoadAircraft(std::string(FLIGHTSIM_TEST_DATA_DIR) +
+                                   "/jsbsim_propulsion/aircraft/c172p/c172p.xml")
+                          .aircraft;
+  Environment env;
+  env.reference_altitude = 1524.0;
+  ControlVector<double> u = ControlVector<double>::Zero();
+  u[kElevator] = 0.031;
+  u[kThrottle] = 0.73;
+  testing::ExpectJetJacobianMatchesCentralDifferences(
+      ac, testing::JacobianCheckState(52.0, 0.061, 0.023, 0.0), u, env);
+}
+
+}  // namespace
+}  // namespace flightsim
