@@ -249,14 +249,67 @@ TurbineEngine ReadTurbine(const xml::Element& e, const std::string& file) {
   return t;
 }
 
+constexpr double kStandardPressure = 101320.73;  // FGPiston's standard_pressure
+
+// FGPiston's constructor's supercharger (src/models/propulsion/FGPiston.cpp): <numboostspeeds>
+// and the values of each speed, then its checks. A speed with ratedboost or ratedpower <= 0,
+// ratedaltitude < 0 or below the previous speed's is dropped as JSBSim drops it (BoostSpeeds one
+// less, the checks stopped there; the speed keeps FGPiston's defaults): the Boeing 314's
+// WrightGR-2600 file gives ratedboost1 twice and no ratedboost2, so it has one speed.
+Supercharger ReadSupercharger(const xml::Element& e, const std::string& file) {
+  Supercharger s;
+  const xml::Element* count = e.Child("numboostspeeds");
+  if (count == nullptr) return s;
+  const double n = Plain(e, "numboostspeeds", 0.0, file);
+  if (!(n >= 0.0 && n <= kMaxBoostSpeeds && n == std::floor(n)))
+    Fail(file, *count,
+         "'" + xml::Trim(count->text) + "': legal 0, 1, 2, 3 (FGPiston's FG_MAX_BOOST_SPEEDS)");
+  s.speeds = static_cast<int>(n);
+  s.clipped = static_cast<int>(Plain(e, "boostoverride", 0.0, file)) != 1;
+  s.manual = static_cast<int>(Plain(e, "boostmanual", 0.0, file)) == 1;
+  const double takeoff_psi =
+      ChildInJsbsimUnit(e, "takeoffboost", Quantity::kPressurePsi, 0.0, file);
+  s.loss_factor = Plain(e, "boost-loss-factor", 0.0, file);
+  double rated_boost_psi[kMaxBoostSpeeds], rated_power_hp[kMaxBoostSpeeds],
+      rated_altitude_ft[kMaxBoostSpeeds];
+  for (int i = 0; i < kMaxBoostSpeeds; ++i) {
+    const std::string k = std::to_string(i + 1);
+    rated_boost_psi[i] =
+        ChildInJsbsimUnit(e, ("ratedboost" + k).c_str(), Quantity::kPressurePsi, 0.0, file);
+    rated_power_hp[i] =
+        ChildInJsbsimUnit(e, ("ratedpower" + k).c_str(), Quantity::kPowerHp, 0.0, file);
+    s.rated_rpm[i] = Plain(e, ("ratedrpm" + k).c_str(), s.rated_rpm[i], file);
+    rated_altitude_ft[i] =
+        ChildInJsbsimUnit(e, ("ratedaltitude" + k).c_str(), Quantity::kLengthFt, 0.0, file);
+  }
+  constexpr double kPsfToPa = 47.88;  // FGJSBBase::psftopa
+  s.takeoff = takeoff_psi > rated_boost_psi[0];
+  for (int i = 0; i < s.speeds; ++i) {
+    if (rated_boost_psi[i] <= 0.0 || rated_power_hp[i] <= 0.0 || rated_altitude_ft[i] < 0.0 ||
+        (i > 0 && rated_altitude_ft[i] < rated_altitude_ft[i - 1])) {
+      --s.speeds;
+      break;
+    }
+    if (!(s.rated_rpm[i] > 0.0))
+      Fail(file, *e.Child(("ratedrpm" + std::to_string(i + 1)).c_str()),
+           "must be > 0 (FGPiston divides by it)");
+    if (i < s.speeds - 1) {
+      const double switch_ft = rated_altitude_ft[i] > 0.0 ? rated_altitude_ft[i] + 1000.0 : 0.0;
+      s.switch_pressure[i] = StdPressure100K(switch_ft) * kPsfToPa;
+    }
+    s.rated_map[i] = kStandardPressure + rated_boost_psi[i] * 6895.0;  // psi*6895 = Pa
+    s.takeoff = takeoff_psi > rated_boost_psi[0];
+    s.takeoff_map[i] =
+        s.rated_map[i] + (s.takeoff ? (takeoff_psi - rated_boost_psi[0]) * 6895.0 : 0.0);
+    s.boost_mul[i] = s.rated_map[i] / (StdPressure100K(rated_altitude_ft[i]) * kPsfToPa);
+  }
+  return s;
+}
+
 // FGPiston's constructor (src/models/propulsion/FGPiston.cpp): the file's values over its
 // defaults, then its derived ISFC, airbox and throttle impedances.
 PistonEngine ReadPiston(const xml::Element& e, const std::string& file) {
-  if (const xml::Element* boost = e.Child("numboostspeeds"))
-    if (Plain(e, "numboostspeeds", 0.0, file) > 0)
-      Fail(file, *boost, "supercharged piston engines are not supported by flightsim yet");
-  constexpr double kInHgToPa = 3386.38;            // FGJSBBase::inhgtopa
-  constexpr double kStandardPressure = 101320.73;  // FGPiston's standard_pressure
+  constexpr double kInHgToPa = 3386.38;  // FGJSBBase::inhgtopa
   PistonEngine p;
   double min_mp = ChildInJsbsimUnit(e, "minmp", Quantity::kPressureInHg, 6.5, file);
   double max_mp = ChildInJsbsimUnit(e, "maxmp", Quantity::kPressureInHg, 28.5, file);
@@ -327,6 +380,7 @@ PistonEngine ReadPiston(const xml::Element& e, const std::string& file) {
                 1.00000, 0.98276, 0.93103, 0.72414, 0.45690, 0.23276, 0.00000};
     p.mixture_efficiency.inputs = {EngineTableInput::kFuelAirRatio};
   }
+  p.boost = ReadSupercharger(e, file);
   return p;
 }
 

@@ -395,13 +395,6 @@ TEST(JsbsimPropulsion, UnsupportedEngineKindIsAnError) {
 }
 
 TEST(JsbsimPropulsion, PistonInputsFlightsimDoesNotModelAreErrors) {
-  const std::string boost = ErrorOf(
-      "<propulsion><engine><piston_engine name=\"p\">\n<numboostspeeds>1</numboostspeeds>"
-      "</piston_engine><thruster><location><x>0</x></location><propeller/></thruster></engine>"
-      "</propulsion>");
-  EXPECT_NE(boost.find("t.xml:2: numboostspeeds: supercharged piston engines are not supported"),
-            std::string::npos)
-      << boost;
   const std::string tables = ErrorOf(
       "<propulsion><engine><piston_engine name=\"p\"/><thruster><location><x>0</x></location>"
       "\n<propeller><diameter>6</diameter></propeller></thruster></engine></propulsion>");

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "flightsim/errors.hpp"
+#include "flightsim/jsbsim_supercharger.hpp"
 #include "flightsim/root_finding.hpp"
 #include "flightsim/tables.hpp"
 #include "flightsim/types.hpp"
@@ -83,7 +84,6 @@ struct TurbineEngine {
 // FGPiston (src/models/propulsion/FGPiston.cpp) as its constructor leaves it, in its units
 // (inches, horsepower, Pa, rpm): the defaults are JSBSim's (a Lycoming O-360, more or less),
 // the airbox and throttle impedances and the ISFC worked out from the file as FGPiston does.
-// Unsupercharged only.
 struct PistonEngine {
   double displacement_m3 = 360.0 * 0.0254 * 0.0254 * 0.0254;  // displacement_SI
   double max_hp = 200.0;
@@ -100,6 +100,7 @@ struct PistonEngine {
   double fmep_static = 46500.0;   // Pa
   double stroke_in = 4.375;
   EngineTable mixture_efficiency;  // MIXTURE: efficiency of the fuel/air ratio
+  Supercharger boost;              // <numboostspeeds> 1..3 (flightsim/jsbsim_supercharger.hpp)
   // The mixture lever 0..1 (fcs/mixture-cmd-norm; FGPiston's thi_sea_level = 1.3 mixture). 1 is
   // full rich, as JSBSim's trims start: too rich above about 9500 ft, where the MIXTURE table's
   // efficiency falls to 0 and the engine stops.
@@ -201,16 +202,17 @@ struct EngineAir {
 };
 
 // FGPiston::Calculate at engine speed `rpm`, the mixture setting, magnetos both (doMAP, doAirFlow,
-// doFuelFlow, doEnginePower): the shaft power in ft lbf/s, and whether FGPiston keeps running
-// (indicated power >= 0.125 hp).
+// doFuelFlow, doEnginePower, and doBoostControl for a supercharged one): the shaft power in ft
+// lbf/s, and whether FGPiston keeps running (indicated power >= 0.125 hp).
 template <typename T>
 T PistonPower(const PistonEngine& e, const T& rpm, const T& throttle, const EngineAir<T>& a,
               bool* running) {
   const T mean_piston_speed = rpm * e.stroke_in / 360.0;
   const T zt = (1.0 - throttle) * (1.0 - throttle) * e.z_throttle;
   const T ze = e.peak_mean_piston_speed_fps / mean_piston_speed;  // rpm > 0 here
-  const T map = a.p_ram_pa * (ze / (ze + e.z_airbox + zt));       // TMAP settled, unboosted
-  const T pmep = (map - a.p_amb_pa) * e.volumetric_efficiency;
+  const T tmap = a.p_ram_pa * (ze / (ze + e.z_airbox + zt));      // TMAP settled
+  const T pmep = (tmap - a.p_amb_pa) * e.volumetric_efficiency;   // of TMAP, boosted or not
+  const T map = BoostedManifoldPressure(e.boost, tmap, rpm, throttle, Value(a.p_amb_pa));
   constexpr double gamma = 1.3;
   T mratio = map < 1.0 ? T(e.compression_ratio) : a.p_amb_pa / map;
   if (mratio > e.compression_ratio) mratio = T(e.compression_ratio);
@@ -228,7 +230,8 @@ T PistonPower(const PistonEngine& e, const T& rpm, const T& throttle, const Engi
   const T indicated_hp = fuel_flow_pph / e.isfc * me - e.static_friction_hp;
   const T pumping_hp = (pmep + fmep) * e.displacement_m3 * rpm / (e.cycles * 22371.0);
   *running = Value(indicated_hp) >= 0.125 && Value(rpm) >= 0.8 * e.idle_rpm;
-  return (indicated_hp + pumping_hp) * kHpFtLbfPerSec;
+  const T boost_loss_hp = BoostLossHp(e.boost, tmap, map, v_dot_air);
+  return (indicated_hp + pumping_hp - boost_loss_hp) * kHpFtLbfPerSec;
 }
 
 // FGPropeller's power required (GetPowerRequired) and thrust coefficient at propeller speed
