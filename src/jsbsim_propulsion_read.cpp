@@ -571,14 +571,22 @@ PropulsionRead ReadPropulsion(const xml::Element& propulsion, const std::string&
     Engine engine_model;
     if (const std::string* name = engine.root->Attribute("name")) engine_model.name = *name;
     const std::string& kind = engine.root->name;
-    if (kind != "turbine_engine" && kind != "piston_engine")
+    if (kind != "turbine_engine" && kind != "piston_engine" && kind != "electric_engine")
       Fail(engine.file, *engine.root,
-           "this engine kind is not supported by flightsim yet (turbine_engine and "
-           "piston_engine are)");
+           "this engine kind is not supported by flightsim yet (turbine_engine, "
+           "piston_engine and electric_engine are)");
     if (!IsOneOf(thrust.root->name, kThrusterKinds))
       Fail(thrust.file, *thrust.root,
            "not a JSBSim thruster (legal direct, propeller, nozzle, rotor)");
-    if (kind == "turbine_engine") {
+    if (kind == "electric_engine") {
+      // FGElectric's constructor; a propeller it drives is not modelled yet.
+      if (thrust.root->name != "direct")
+        Fail(thrust.file, *thrust.root,
+             "an electric_engine drives a direct thruster in flightsim (a propeller not yet)");
+      engine_model.kind = EngineKind::kElectric;
+      engine_model.electric.power_w = ChildValueInSi(*engine.root, "power", Quantity::kPowerWatts,
+                                                     engine_model.electric.power_w, engine.file);
+    } else if (kind == "turbine_engine") {
       if (thrust.root->name != "direct")
         Fail(thrust.file, *thrust.root, "a turbine_engine drives a direct thruster in flightsim");
       engine_model.kind = EngineKind::kTurbine;

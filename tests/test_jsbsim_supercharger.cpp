@@ -212,5 +212,54 @@ TEST(JsbsimSupercharger, MalformedValuesNameFileElementAndLine) {
   EXPECT_NE(rpm.find("t.xml:2: ratedrpm1: must be > 0"), std::string::npos) << rpm;
 }
 
+// An electric engine driving a direct thruster (FGElectric::Calculate, FGThruster::Calculate):
+// the thrust in lbf is the power in ft lbf/s, by hand 147000 W x 0.6 / 745.7 x 550 =
+// 65052.9703634 lbf for JSBSim's electric147kW at throttle 0.6, along the thruster pitched 90 deg
+// up (-z body), 1 m behind the CG: r x F = (-1, 0, 0) x (0, 0, -F) = (0, -F, 0), nose down. The
+// Pterosaur's dummy engine (0 W) gives no thrust. Tolerances 1e-12 relative (a few products in
+// double), 1e-9 of F for the components through cos/sin of 90 deg.
+TEST(JsbsimElectric, DirectThrustIsThePowerByHand) {
+  const Engine e =
+      ReadEngine("electric147kW", "direct", "<orient unit=\"DEG\"><pitch>90</pitch></orient>");
+  ASSERT_EQ(e.kind, EngineKind::kElectric);
+  const Vector3<double> cg_S(-1.0, 0.0, 0.0);  // the thruster 1 m aft of the CG
+  const EngineOutput<double> o = EngineAt(e, EngineConditions<double>{}, 0.6, cg_S);
+  const double f = 65052.9703634 * kLbf;
+  EXPECT_NEAR(o.thrust, f, 1e-12 * f);
+  EXPECT_NEAR(o.force_B.z(), -f, 1e-9 * f);
+  EXPECT_NEAR(o.force_B.x(), 0.0, 1e-9 * f);  // cos(90 deg) in double
+  EXPECT_NEAR(o.moment_B.y(), -f, 1e-9 * f);
+  using J = ceres::Jet<double, 1>;
+  const J t = EngineAt(e, EngineConditions<J>{}, J(0.6, 0), cg_S).thrust;
+  EXPECT_NEAR(t.v[0], f / 0.6, 1e-12 * f);  // linear in throttle
+  EXPECT_EQ(EngineAt(ReadEngine("dummy", "direct"), EngineConditions<double>{}, 1.0, cg_S).thrust,
+            0.0);
+}
+
+TEST(JsbsimElectric, MalformedPowerAndAPropellerAreErrors) {
+  const auto error = [](const std::string& engine, const std::string& thruster) {
+    const std::string text = "<propulsion><engine>\n" + engine +
+                             "<thruster><location><x>0</x>"
+                             "</location>" +
+                             thruster + "</thruster></engine></propulsion>";
+    try {
+      ReadPropulsion(*xml::ReadTree(text, "/nowhere/t.xml"), "/nowhere/t.xml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string power =
+      error("<electric_engine><power unit=\"WATTS\">lots</power></electric_engine>", "<direct/>");
+  EXPECT_NE(power.find("t.xml:2: power: "), std::string::npos) << power;
+  const std::string unit =
+      error("<electric_engine><power unit=\"FT\">5</power></electric_engine>", "<direct/>");
+  EXPECT_NE(unit.find("t.xml:2: power: "), std::string::npos) << unit;
+  const std::string prop = error("<electric_engine/>", "\n\n<propeller/>");
+  EXPECT_NE(prop.find("t.xml:4: propeller: an electric_engine drives a direct thruster"),
+            std::string::npos)
+      << prop;
+}
+
 }  // namespace
 }  // namespace flightsim::jsbsim

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "flightsim/errors.hpp"
+#include "flightsim/jsbsim_electric.hpp"
 #include "flightsim/jsbsim_supercharger.hpp"
 #include "flightsim/root_finding.hpp"
 #include "flightsim/tables.hpp"
@@ -134,13 +135,14 @@ struct Thruster {
   Matrix3<double> transform_B = Matrix3<double>::Identity();
 };
 
-enum class EngineKind { kTurbine, kPiston };
+enum class EngineKind { kTurbine, kPiston, kElectric };
 
 struct Engine {
   std::string name;
   EngineKind kind = EngineKind::kTurbine;
-  TurbineEngine turbine;  // kTurbine, with a direct thruster
-  PistonEngine piston;    // kPiston, with a propeller
+  TurbineEngine turbine;    // kTurbine, with a direct thruster
+  PistonEngine piston;      // kPiston, with a propeller
+  ElectricEngine electric;  // kElectric, with a direct thruster (flightsim/jsbsim_electric.hpp)
   Propeller propeller;
   Thruster thruster;
 };
@@ -326,6 +328,14 @@ EngineOutput<T> EngineAt(const Engine& e, const EngineConditions<T>& c, const T&
   EngineOutput<T> out{T(0), Vector3<T>::Zero(), Vector3<T>::Zero(), T(0), T(0), T(0), T(0)};
   if (e.kind == EngineKind::kTurbine) {
     out.thrust = TurbineThrust(e.turbine, c, throttle);
+    out.force_B = dir * out.thrust;
+    out.moment_B = r_B.cross(out.force_B);
+    return out;
+  }
+  if (e.kind == EngineKind::kElectric) {
+    // FGThruster::Calculate(power): a direct thruster's thrust (lbf) is the number handed to it,
+    // the engine's power in ft lbf/s (reverser angle 0).
+    out.thrust = ElectricPowerFtLbfPerSec(e.electric, throttle) * kPoundForce;
     out.force_B = dir * out.thrust;
     out.moment_B = r_B.cross(out.force_B);
     return out;
