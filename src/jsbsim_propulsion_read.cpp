@@ -10,6 +10,7 @@
 
 #include "flightsim/errors.hpp"
 #include "input_file.hpp"
+#include "jsbsim_turboprop_read.hpp"
 #include "jsbsim_units.hpp"
 
 namespace flightsim::jsbsim {
@@ -453,6 +454,31 @@ TankMass ReadTank(const xml::Element& e, const std::string& file, std::optional<
 
 }  // namespace
 
+namespace propulsion_read {
+
+void Fail(const std::string& file, const xml::Element& e, const std::string& what) {
+  jsbsim::Fail(file, e, what);
+}
+
+double Plain(const xml::Element& parent, const char* child, double fallback,
+             const std::string& file) {
+  return jsbsim::Plain(parent, child, fallback, file);
+}
+
+const xml::Element* NamedTable(const xml::Element& e, const char* name) {
+  return jsbsim::NamedTable(e, name);
+}
+
+GriddedTable ReadGrid(const xml::Element& table, const std::string& file, const std::string& name,
+                      std::size_t dimensions) {
+  // the positional inputs only count the axes here
+  return ReadTable(table, file, name,
+                   std::vector<EngineTableInput>(dimensions, EngineTableInput::kMach))
+      .table;
+}
+
+}  // namespace propulsion_read
+
 std::vector<std::string> EngineSearchFolders(const std::string& aircraft_file,
                                              const std::string& engine_dir) {
   const fs::path aircraft_dir = fs::path(aircraft_file).parent_path();
@@ -517,18 +543,32 @@ PropulsionRead ReadPropulsion(const xml::Element& propulsion, const std::string&
     Engine engine_model;
     if (const std::string* name = engine.root->Attribute("name")) engine_model.name = *name;
     const std::string& kind = engine.root->name;
-    if (kind != "turbine_engine" && kind != "piston_engine")
+    if (kind != "turbine_engine" && kind != "piston_engine" && kind != "turboprop_engine")
       Fail(engine.file, *engine.root,
-           "this engine kind is not supported by flightsim yet (turbine_engine and "
-           "piston_engine are)");
+           "this engine kind is not supported by flightsim yet (turbine_engine, "
+           "piston_engine and turboprop_engine are)");
     if (!IsOneOf(thrust.root->name, kThrusterKinds))
       Fail(thrust.file, *thrust.root,
            "not a JSBSim thruster (legal direct, propeller, nozzle, rotor)");
     if (kind == "turbine_engine") {
-      if (thrust.root->name != "direct")
-        Fail(thrust.file, *thrust.root, "a turbine_engine drives a direct thruster in flightsim");
+      if (thrust.root->name != "direct" && thrust.root->name != "propeller")
+        Fail(thrust.file, *thrust.root,
+             "a turbine_engine drives a direct thruster or a propeller in flightsim");
       engine_model.kind = EngineKind::kTurbine;
       engine_model.turbine = ReadTurbine(*engine.root, engine.file);
+      engine_model.turbine_drives_propeller = thrust.root->name == "propeller";
+      if (engine_model.turbine_drives_propeller) {
+        engine_model.propeller = ReadPropeller(*thrust.root, *thruster, thrust.file, aircraft_file);
+        // FGTurbine never calls SetAdvance: the pitch lever stays at FGPropeller's 0, a governor
+        // at its minimum rpm
+        engine_model.propeller.advance = 0.0;
+      }
+    } else if (kind == "turboprop_engine") {
+      if (thrust.root->name != "propeller")
+        Fail(thrust.file, *thrust.root, "a turboprop_engine drives a propeller in flightsim");
+      engine_model.kind = EngineKind::kTurboprop;
+      engine_model.turboprop = ReadTurboprop(*engine.root, engine.file);
+      engine_model.propeller = ReadPropeller(*thrust.root, *thruster, thrust.file, aircraft_file);
     } else {
       if (thrust.root->name != "propeller")
         Fail(thrust.file, *thrust.root, "a piston_engine drives a propeller in flightsim");

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "flightsim/errors.hpp"
+#include "flightsim/jsbsim_turboprop.hpp"
 #include "flightsim/root_finding.hpp"
 #include "flightsim/tables.hpp"
 #include "flightsim/types.hpp"
@@ -133,13 +134,17 @@ struct Thruster {
   Matrix3<double> transform_B = Matrix3<double>::Identity();
 };
 
-enum class EngineKind { kTurbine, kPiston };
+enum class EngineKind { kTurbine, kPiston, kTurboprop };
 
 struct Engine {
   std::string name;
   EngineKind kind = EngineKind::kTurbine;
-  TurbineEngine turbine;  // kTurbine, with a direct thruster
-  PistonEngine piston;    // kPiston, with a propeller
+  TurbineEngine turbine;      // kTurbine, with a direct thruster or a propeller
+  PistonEngine piston;        // kPiston, with a propeller
+  TurbopropEngine turboprop;  // kTurboprop, with a propeller (jsbsim_turboprop.hpp)
+  // kTurbine driving a propeller: FGTurbine::Calculate hands its thrust (lbf) to the thruster's
+  // Calculate, which FGPropeller takes as the shaft power (ft lbf/s).
+  bool turbine_drives_propeller = false;
   Propeller propeller;
   Thruster thruster;
 };
@@ -198,6 +203,9 @@ struct EngineAir {
   T sound_fps;
   T vel_fps;             // the air's speed along the propeller axis at the propeller
   Vector3<T> local_fps;  // the local air velocity in the thruster's axes (mT^T), ft/s
+  T pressure_psf;        // atmosphere/P-psf, and velocities/ve-kts: a turboprop's EnginePowerVC
+  T ve_kts;
+  T turbine_power;  // a turbine's thrust in lbf, its propeller's power in ft lbf/s (FGTurbine)
 };
 
 // FGPiston::Calculate at engine speed `rpm`, the mixture setting, magnetos both (doMAP, doAirFlow,
@@ -261,13 +269,25 @@ PropellerPoint<T> PropellerAt(const Propeller& p, const T& rps, const T& pitch,
   return out;
 }
 
+// The power (ft lbf/s) a propeller's engine hands it at propeller speed rps (FGPiston,
+// FGTurboProp and FGTurbine::Calculate's Thruster->Calculate argument).
+template <typename T>
+T ShaftPower(const Engine& e, const T& rps, const T& throttle, const EngineAir<T>& a,
+             bool* running) {
+  const T engine_rpm = rps * (60.0 * e.propeller.gear_ratio);
+  if (e.kind == EngineKind::kPiston) return PistonPower(e.piston, engine_rpm, throttle, a, running);
+  *running = true;
+  if (e.kind == EngineKind::kTurbine) return a.turbine_power;
+  return TurbopropPowerHp(e.turboprop, engine_rpm, throttle, a.pressure_psf, a.ve_kts) *
+         kHpFtLbfPerSec;
+}
+
 // Engine power minus the propeller's power required at propeller speed rps and pitch.
 template <typename T>
 T PowerExcess(const Engine& e, const T& rps, const T& pitch, const T& throttle,
               const EngineAir<T>& a, bool* running) {
-  const T power =
-      PistonPower(e.piston, rps * (60.0 * e.propeller.gear_ratio), throttle, a, running);
-  return power - PropellerAt(e.propeller, rps, pitch, a).power_required;
+  return ShaftPower(e, rps, throttle, a, running) -
+         PropellerAt(e.propeller, rps, pitch, a).power_required;
 }
 
 // The root of g on [lo, hi] (g(lo) > 0 > g(hi)), in double, to 1e-13 of it.
@@ -284,7 +304,10 @@ EngineAir<double> ValueOf(const EngineAir<T>& a) {
           Value(a.rho_slugft3),
           Value(a.sound_fps),
           Value(a.vel_fps),
-          Vector3<double>(Value(a.local_fps.x()), Value(a.local_fps.y()), Value(a.local_fps.z()))};
+          Vector3<double>(Value(a.local_fps.x()), Value(a.local_fps.y()), Value(a.local_fps.z())),
+          Value(a.pressure_psf),
+          Value(a.ve_kts),
+          Value(a.turbine_power)};
 }
 
 }  // namespace propulsion_detail
@@ -321,7 +344,7 @@ EngineOutput<T> EngineAt(const Engine& e, const EngineConditions<T>& c, const T&
   const Vector3<T> r_B = StructuralToBody(e.thruster.location_S, cg_S).template cast<T>();  // m
   const Vector3<T> dir = e.thruster.transform_B.col(0).template cast<T>();
   EngineOutput<T> out{T(0), Vector3<T>::Zero(), Vector3<T>::Zero(), T(0), T(0), T(0), T(0)};
-  if (e.kind == EngineKind::kTurbine) {
+  if (e.kind == EngineKind::kTurbine && !e.turbine_drives_propeller) {
     out.thrust = TurbineThrust(e.turbine, c, throttle);
     out.force_B = dir * out.thrust;
     out.moment_B = r_B.cross(out.force_B);
@@ -332,7 +355,7 @@ EngineOutput<T> EngineAt(const Engine& e, const EngineConditions<T>& c, const T&
   const Vector3<T> local_B = c.velocity_B + c.angular_velocity_B.cross(r_B);
   EngineAir<T> a;
   a.p_amb_pa = c.pressure / kPsf * 47.88;
-  if (Value(c.mach) >= 1.0)
+  if (e.kind == EngineKind::kPiston && Value(c.mach) >= 1.0)
     throw NoSolutionError("piston engine '" + e.name + "': Mach " + FormatNumber(Value(c.mach)) +
                           " >= 1, beyond a piston engine's inlet model");
   using std::pow;
@@ -343,6 +366,10 @@ EngineOutput<T> EngineAt(const Engine& e, const EngineConditions<T>& c, const T&
   a.sound_fps = c.speed_of_sound / kFoot;
   a.vel_fps = dir.dot(local_B) / kFoot;
   a.local_fps = e.thruster.transform_B.transpose().template cast<T>() * local_B / kFoot;
+  a.pressure_psf = c.pressure / kPsf;
+  a.ve_kts = TurbopropVeKts(c.velocity_B.squaredNorm(), a.rho_slugft3);
+  a.turbine_power =
+      e.kind == EngineKind::kTurbine ? TurbineThrust(e.turbine, c, throttle) / kPoundForce : T(0);
   const EngineAir<double> av = ValueOf(a);
   const double thr = Value(throttle);
   const Propeller& p = e.propeller;
@@ -356,11 +383,18 @@ EngineOutput<T> EngineAt(const Engine& e, const EngineConditions<T>& c, const T&
   // start at twice the idle rpm (FGPiston::InitRunning), found by stepping from there (upwards
   // while the engine has power to spare, downwards while it has not) and finding the root in the
   // step.
+  // A turbine's or turboprop's propeller starts at rest (FGPropeller's RPM 0; its J switches at
+  // 0.01 rps) and never stops.
   const auto balance_rps = [&](double pitch) {
     const double to_rps = 1.0 / (60.0 * p.gear_ratio);
-    const double stop = 0.8 * e.piston.idle_rpm * to_rps, start = 2.0 * e.piston.idle_rpm * to_rps;
+    const bool piston = e.kind == EngineKind::kPiston;
+    const double stop = piston ? 0.8 * e.piston.idle_rpm * to_rps : 0.0;
+    const double start = piston ? 2.0 * e.piston.idle_rpm * to_rps : 0.01;
     const auto g = excess_at_rpm(pitch);
     double lo = start, hi = start;
+    if (!piston && !(g(start) > 0.0))
+      throw NoSolutionError("engine '" + e.name + "' at throttle " + FormatNumber(thr) +
+                            ": its power does not turn the propeller from rest");
     if (g(start) > 0.0) {
       for (int i = 0; i < 100 && g(hi) > 0.0; ++i) lo = hi, hi *= 1.1;
     } else {
@@ -448,8 +482,10 @@ EngineOutput<T> EngineAt(const Engine& e, const EngineConditions<T>& c, const T&
   // gyroscopic moment of the propeller's angular momentum (vMn = PQRi x (mT vH) + mT vTorque).
   const T omega = rps * (2.0 * kPi);
   bool ignored = true;
-  const T power = PistonPower(e.piston, rps * (60.0 * p.gear_ratio), throttle, a, &ignored);
+  const T power = ShaftPower(e, rps, throttle, a, &ignored);
   const T torque_ftlbf = -p.sense * power / (omega > 0.01 ? omega : T(0.01));
+  if (e.kind == EngineKind::kTurboprop)
+    TurbopropWithinIelu(e.turboprop, e.name, Value(torque_ftlbf), thr);
   const Vector3<T> h_B = dir * (p.ixx_slugft2 * omega * p.sense * p.sense_multiplier);
   const double ft_lbf = kFoot * kPoundForce;  // N m
   out.moment_B = acting_B.cross(out.force_B) + dir * (torque_ftlbf * ft_lbf) +

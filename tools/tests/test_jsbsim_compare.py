@@ -307,7 +307,17 @@ LOADS_TOL = 1e-9
 # control (mixture = P / 2117 psf, its table clamped at 1) gives flightsim's mixture 1 (above
 # sea level it leans the engine, which flightsim's controls cannot: such states are left out,
 # counted), its aerodynamics only: its propeller's thrust is not JSBSim's yet
-# (docs/jsbsim-fleet.md).
+# (docs/jsbsim-fleet.md). No turboprop (DHC6, pc7, L410, fokker50, pogo-jsbsim) is here: JSBSim's
+# loads at these states are not the turboprop's steady state. At dt = 0 (run_ic)
+# FGTurboProp::Calculate is in its tpTrim phase, whose power is 0 (no engine torque in the roll
+# moment), and FGPropulsion::GetSteadyState's 0.5 s steps let the IELU torque limiter hold the
+# engine down while the propeller is slow, so the propeller stays at a low, history-dependent rpm
+# (the pc7 at 5000 ft, Mach 0.2, throttle 0.8: 1862 rpm, -380 lbf, IELU on; run forward in time
+# it governs at 2200 rpm, 520 lbf). Measured with the aerodynamics left out (50 states, seed 1):
+# the pc7's prop X up to 5e-2 of the force scale. flightsim's turboprop equals JSBSim's
+# time-marched steady state to the printed digits instead (ctest
+# JsbsimTurboprop.SteadyStatesEqualJsbsimsOwn); the turboprops' aerodynamics also read
+# properties flightsim does not supply yet.
 @pytest.mark.parametrize("name, altitude_ft, parts", [
     ("c172x", -500.0, ("aero",)), ("737", None, ("aero", "prop")),
     ("XB-70", None, ("aero", "prop")), ("sgs233", None, ("aero",)), ("SGS", None, ("aero",)),
