@@ -6,6 +6,7 @@
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <memory>
@@ -66,7 +67,8 @@ TEST(JsbsimTurboprop, ReadsTheDhc6sPt6a27) {
 //   <maxpower> 680: 680 hp.
 // Exact decimal arithmetic: tolerance 1e-12 relative (rounding only).
 TEST(JsbsimTurboprop, PowerAtASettledSpoolByHand) {
-  const TurbopropEngine& t = ReadAircraft("DHC6").propulsion.engines[0].turboprop;
+  const PropulsionRead r = ReadAircraft("DHC6");
+  const TurbopropEngine& t = r.propulsion.engines[0].turboprop;
   EXPECT_NEAR(TurbopropPowerHp(t, 1278.2, 0.85, 1496.0, 150.0), 300.5681, 1e-12 * 300.5681);
   EXPECT_NEAR(TurbopropPowerHp(t, 1065.95, 0.925, 1328.0, 100.0), 322.8096, 1e-12 * 322.8096);
   EXPECT_EQ(TurbopropPowerHp(t, 2131.9, 1.0, 2213.0, 350.0), 680.0);
@@ -74,11 +76,12 @@ TEST(JsbsimTurboprop, PowerAtASettledSpoolByHand) {
 }
 
 // A steady state of the pc7's governed propeller by hand: at its governed 2200 rpm (advance 1:
-// MaxRPM) the engine turns at 2200 x 18.75 = 41250 rpm, past the table's last row (2345.4),
+// MaxRPM) the engine turns at 2200 x 18.75 = 41250 rpm, past the table's last row (2370.1),
 // held there: the power is that row's at N1 and the shaft power equals the power the propeller
 // absorbs at the pitch found (ExcessTorque 0), to the root's 1e-13.
 TEST(JsbsimTurboprop, GovernedPc7BalancesItsPowerAtTheGovernedRpm) {
-  const Engine& e = ReadAircraft("pc7").propulsion.engines[0];
+  const PropulsionRead r = ReadAircraft("pc7");
+  const Engine& e = r.propulsion.engines[0];
   const EngineConditions<double> c{0.2,
                                    5000.0 * kFt,
                                    1760.881378369 * kPsf,
@@ -93,7 +96,7 @@ TEST(JsbsimTurboprop, GovernedPc7BalancesItsPowerAtTheGovernedRpm) {
   const double vt = 219.418962727;      // ft/s
   const double ve = TurbopropVeKts(vt * kFt * vt * kFt, 0.002048187977);
   const double hp = TurbopropPowerHp(e.turboprop, 2200.0 * 18.75, 0.8, 1760.881378369, ve);
-  EXPECT_DOUBLE_EQ(hp, TurbopropPowerHp(e.turboprop, 2345.4, 0.8, 1760.881378369, ve));
+  EXPECT_DOUBLE_EQ(hp, TurbopropPowerHp(e.turboprop, 2370.1, 0.8, 1760.881378369, ve));
   EXPECT_DOUBLE_EQ(TurbopropN1(e.turboprop, 0.8), n1);
   // the torque on the airframe is -Sense P / omega (FGPropeller::Calculate), sense +1
   const double omega = 2200.0 / 60.0 * 2.0 * 3.14159265358979323846;
@@ -105,8 +108,9 @@ TEST(JsbsimTurboprop, GovernedPc7BalancesItsPowerAtTheGovernedRpm) {
 // printed digits long before), the conditions JSBSim's own (P psf, T R, rho slug/ft^3, a ft/s,
 // u ft/s, Mach, CG in) turned to SI by the exact factors. Engine 0's thrust, propeller rpm, J,
 // C_T, induced velocity; the pc7's roll moment (its only engine's torque). Tolerance 1e-8
-// relative against the 6 to 9 printed digits (differences seen: under 2e-9 relative), as the
-// piston engine's test (PistonPropellerEqualsJsbsimsOwn).
+// relative, as the piston engine's test (PistonPropellerEqualsJsbsimsOwn), or half the last
+// printed digit where that is larger (J and C_T, printed to 1e-9: 5e-10); differences seen:
+// under 1e-9 relative on thrust, rpm and torque, C_T within its printed digit.
 struct JsbsimPoint {
   const char* aircraft;
   double mach, p_psf, t_r, rho_slugft3, a_fps, u_fps, throttle;
@@ -153,12 +157,14 @@ TEST(JsbsimTurboprop, SteadyStatesEqualJsbsimsOwn) {
         EngineAt(e, e.kind == EngineKind::kTurbine ? turbine : c, p.throttle, p.cg_in * kIn);
     EXPECT_NEAR(o.thrust / kLbf, p.thrust_lbf, 1e-8 * p.thrust_lbf) << p.aircraft;
     EXPECT_NEAR(o.rpm, p.rpm, 1e-8 * p.rpm) << p.aircraft;
-    EXPECT_NEAR(o.advance_ratio, p.advance_ratio, 1e-8 * p.advance_ratio) << p.aircraft;
-    EXPECT_NEAR(o.thrust_coefficient, p.thrust_coefficient, 1e-8 * p.thrust_coefficient)
+    const auto tol = [](double v) { return std::max(1e-8 * std::fabs(v), 5e-10); };
+    EXPECT_NEAR(o.advance_ratio, p.advance_ratio, tol(p.advance_ratio)) << p.aircraft;
+    EXPECT_NEAR(o.thrust_coefficient, p.thrust_coefficient, tol(p.thrust_coefficient))
         << p.aircraft;
-    EXPECT_NEAR(o.induced_velocity / kFt, p.induced_fps, 1e-8 * p.induced_fps) << p.aircraft;
-    if (!std::isnan(p.l_lbfft))
+    EXPECT_NEAR(o.induced_velocity / kFt, p.induced_fps, tol(p.induced_fps)) << p.aircraft;
+    if (!std::isnan(p.l_lbfft)) {
       EXPECT_NEAR(o.moment_B.x() / kLbfFt, p.l_lbfft, 1e-8 * std::fabs(p.l_lbfft)) << p.aircraft;
+    }
   }
 }
 
@@ -169,7 +175,8 @@ TEST(JsbsimTurboprop, SteadyStatesEqualJsbsimsOwn) {
 TEST(JsbsimTurboprop, JetDerivativesMatchCentralDifferences) {
   using J = ceres::Jet<double, 2>;
   for (const char* name : {"pc7", "DHC6"}) {
-    const Engine& e = ReadAircraft(name).propulsion.engines[0];
+    const PropulsionRead r = ReadAircraft(name);
+    const Engine& e = r.propulsion.engines[0];
     const auto cond = [](auto u) {
       using S = decltype(u);
       return EngineConditions<S>{S(0.18),
@@ -247,7 +254,7 @@ TEST(JsbsimTurboprop, MalformedFilesAreOneLineErrorsNamingFileElementAndLine) {
       ErrorOf(max + kVc +
               "\n<table name=\"EnginePowerRPM_N1\"><tableData>\n 60 100\n0 0 1\n1000 10</tableData>"
               "</table>");
-  EXPECT_NE(ragged.find("t.xml:4: tableData: row 3 has 2 numbers"), std::string::npos) << ragged;
+  EXPECT_NE(ragged.find("t.xml:5: tableData: row 3 has 2 numbers"), std::string::npos) << ragged;
 }
 
 TEST(JsbsimTurboprop, ATurbopropDrivesAPropellerOnly) {
@@ -261,7 +268,7 @@ TEST(JsbsimTurboprop, ATurbopropDrivesAPropellerOnly) {
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(
-                  "t.xml:2: direct: a turboprop_engine drives a propeller in flightsim"),
+                  "t.xml:7: direct: a turboprop_engine drives a propeller in flightsim"),
               std::string::npos)
         << e.what();
   }
