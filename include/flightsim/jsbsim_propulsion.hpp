@@ -149,6 +149,11 @@ struct Engine {
   Thruster thruster;
 };
 
+// Whether the engine turns a propeller (and has its rpm, J, C_T and induced velocity).
+inline bool DrivesPropeller(const Engine& e) {
+  return e.kind != EngineKind::kTurbine || e.turbine_drives_propeller;
+}
+
 struct Propulsion {
   std::vector<Engine> engines;
 };
