@@ -177,7 +177,7 @@ bool Reader::BindPropulsion(jsbsim::ProgramCompiler& compiler, const std::string
   if (index < 0 || propulsion_ == nullptr || index >= static_cast<int>(propulsion_->engines.size()))
     return false;
   const jsbsim::Engine& engine = propulsion_->engines[static_cast<std::size_t>(index)];
-  if (name == "reverser-angle-rad" && engine.kind == jsbsim::EngineKind::kTurbine) {
+  if (name == "reverser-angle-rad" && !jsbsim::DrivesPropeller(engine)) {
     // FGThruster's ReverserAngle (a direct thruster's only), 0 until a command sets it: the
     // reverser stowed, as flightsim flies (thrust cos(angle) = thrust).
     compiler.Constant(p, 0.0);
@@ -186,7 +186,7 @@ bool Reader::BindPropulsion(jsbsim::ProgramCompiler& compiler, const std::string
   std::optional<JsbsimEngineProperty> k;
   if (name == "n2" && engine.kind == jsbsim::EngineKind::kTurbine) k = JsbsimEngineProperty::kN2;
   for (const auto& [property, q] : kPropellerProperties)
-    if (name == property && engine.kind == jsbsim::EngineKind::kPiston) k = q;
+    if (name == property && jsbsim::DrivesPropeller(engine)) k = q;
   if (!k) return false;
   if (index >= kMaxJsbsimEngines)
     throw InputError(file_ + ": the aerodynamics reads " + p + "; flightsim supplies the " +

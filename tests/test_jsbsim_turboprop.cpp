@@ -94,7 +94,7 @@ TEST(JsbsimTurboprop, GovernedPc7BalancesItsPowerAtTheGovernedRpm) {
   EXPECT_NEAR(o.rpm, 2200.0, 1e-9);
   const double n1 = 60.0 + 0.8 * 40.0;  // 92
   const double vt = 219.418962727;      // ft/s
-  const double ve = TurbopropVeKts(vt * kFt * vt * kFt, 0.002048187977);
+  const double ve = EquivalentAirspeedKts(vt * kFt * vt * kFt, 0.002048187977);
   const double hp = TurbopropPowerHp(e.turboprop, 2200.0 * 18.75, 0.8, 1760.881378369, ve);
   EXPECT_DOUBLE_EQ(hp, TurbopropPowerHp(e.turboprop, 2370.1, 0.8, 1760.881378369, ve));
   EXPECT_DOUBLE_EQ(TurbopropN1(e.turboprop, 0.8), n1);

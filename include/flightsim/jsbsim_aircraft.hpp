@@ -21,6 +21,7 @@
 #include "flightsim/aircraft.hpp"
 #include "flightsim/atmosphere.hpp"
 #include "flightsim/daveml_program.hpp"
+#include "flightsim/jsbsim_turboprop.hpp"
 #include "flightsim/types.hpp"
 
 namespace flightsim {
@@ -49,13 +50,14 @@ inline constexpr double kJsbsimRadToDeg = 57.295779513082320876;
 //   aero/betadot is 0 (flightsim solves alphadot only); the surfaces in JSBSim's signs
 //   (each surface positive trailing edge down: left aileron = -aileron, right aileron =
 //   +aileron, elevator and rudder as flightsim's), -deg = -rad in degrees, mag- = |rad|,
-//   -norm = rad over the travel limit on its side; velocities/ve-kts = Vt sqrt(rho / rho0);
-//   atmosphere/T-R, P-psf and position/h-sl-ft the ambient air's (AmbientAir: the dynamics'
-//   ISA at the altitude, or JSBSim's own air in a comparison); velocities/vc-kts, the
-//   calibrated airspeed (FGAuxiliary::VcalibratedFromMach: the Mach number that gives the
-//   pitot's impact pressure at JSBSim's standard sea level, times its sea-level speed of
-//   sound; JsbsimCalibratedKts); aero/Re = Vt cbar / nu, nu = mu / rho with Sutherland's mu =
-//   2.26969e-8 T^1.5 / (T + 198.72) slug/(ft s), T in R (FGAtmosphere::CalculateDerived).
+//   -norm = rad over the travel limit on its side; velocities/ve-kts = Vt sqrt(rho / rho0) with
+//   JSBSim's own rho0 (EquivalentAirspeedKts); atmosphere/T-R, P-psf and position/h-sl-ft the
+//   ambient air's (AmbientAir: the dynamics' ISA at the altitude, or JSBSim's own air in a
+//   comparison); velocities/vc-kts, the calibrated airspeed (FGAuxiliary::VcalibratedFromMach: the
+//   Mach number that gives the pitot's impact pressure at JSBSim's standard sea level, times its
+//   sea-level speed of sound; JsbsimCalibratedKts); aero/Re = Vt cbar / nu, nu = mu / rho with
+//   Sutherland's mu = 2.26969e-8 T^1.5 / (T + 198.72) slug/(ft s), T in R
+//   (FGAtmosphere::CalculateDerived).
 // And what the aerodynamics read of the propulsion, computed before them (JSBSim's FGPropulsion
 // runs before FGAerodynamics in FGFDMExec's model order): moments/l|m|n-prop-lbsft, the sum of
 // the engines' moments about the CG in body axes (FGPropulsion::Run's vMoments, lbf ft), and per
@@ -287,7 +289,7 @@ JsbsimQuantities<T> JsbsimQuantitiesAt(const JsbsimAerodynamics& a, const AirDat
   set(Q::kVtFps, Vt);
   set(Q::kVtKts, air.V / (1852.0 / 3600.0));
   set(Q::kMach, air.mach);
-  set(Q::kVeKts, air.V * sqrt(air.rho / kIsaRho0) / (1852.0 / 3600.0));
+  set(Q::kVeKts, jsbsim::EquivalentAirspeedKts(air.V * air.V, air.rho / kJsbsimSlugPerCubicFoot));
   const T pressure_psf = ambient.pressure / kJsbsimPsf, temperature_r = ambient.temperature * 1.8;
   set(Q::kVcKts, detail::JsbsimCalibratedKts(air.mach, pressure_psf));
   using std::pow;

@@ -360,9 +360,10 @@ EngineOutput<T> EngineAt(const Engine& e, const EngineConditions<T>& c, const T&
   const Vector3<T> r_B = StructuralToBody(e.thruster.location_S, cg_S).template cast<T>();  // m
   const Vector3<T> dir = e.thruster.transform_B.col(0).template cast<T>();
   EngineOutput<T> out{T(0), Vector3<T>::Zero(), Vector3<T>::Zero(), T(0), T(0), T(0), T(0), T(0)};
+  if (e.kind == EngineKind::kTurbine)  // the spool settled, with a jet or a propeller
+    out.n2 = e.turbine.idle_n2 + throttle * (e.turbine.max_n2 - e.turbine.idle_n2);
   if (e.kind == EngineKind::kTurbine && !e.turbine_drives_propeller) {
     out.thrust = TurbineThrust(e.turbine, c, throttle);
-    out.n2 = e.turbine.idle_n2 + throttle * (e.turbine.max_n2 - e.turbine.idle_n2);  // settled
     out.force_B = dir * out.thrust;
     out.moment_B = r_B.cross(out.force_B);
     return out;
@@ -392,7 +393,7 @@ EngineOutput<T> EngineAt(const Engine& e, const EngineConditions<T>& c, const T&
   a.vel_fps = dir.dot(local_B) / kFoot;
   a.local_fps = e.thruster.transform_B.transpose().template cast<T>() * local_B / kFoot;
   a.pressure_psf = c.pressure / kPsf;
-  a.ve_kts = TurbopropVeKts(c.velocity_B.squaredNorm(), a.rho_slugft3);
+  a.ve_kts = EquivalentAirspeedKts(c.velocity_B.squaredNorm(), a.rho_slugft3);
   a.turbine_power =
       e.kind == EngineKind::kTurbine ? TurbineThrust(e.turbine, c, throttle) / kPoundForce : T(0);
   const EngineAir<double> av = ValueOf(a);

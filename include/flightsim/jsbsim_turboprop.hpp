@@ -48,7 +48,7 @@ struct TurbopropEngine {
 // Rstar / Mair in its English units; 0.00237691175 slug/ft^3, 1.2250100 kg/m^3, 8e-6 above
 // ISA's 1.225): of the true airspeed squared (m^2/s^2) and the density (slug/ft^3).
 template <typename T>
-T TurbopropVeKts(const T& airspeed_squared, const T& density_slugft3) {
+T EquivalentAirspeedKts(const T& airspeed_squared, const T& density_slugft3) {
   using std::sqrt;
   constexpr double kgtoslug = 0.06852168, fttom = 0.3048;  // FGJSBBase
   constexpr double rstar = 8.31432 * kgtoslug / (1.8 * fttom * fttom);
