@@ -101,6 +101,7 @@ void Reader::ReadAerodynamics(Aircraft& ac) {
   aero_->Sw_sqft = ac.geometry.S / (kJsbsimFoot * kJsbsimFoot);
   aero_->bw_ft = ac.geometry.b / kJsbsimFoot;
   aero_->cbarw_ft = ac.geometry.c / kJsbsimFoot;
+  aero_->incidence_rad = incidence_;
   aero_->file = file_;
   Aerodynamics a;
   a.jsbsim = aero_;

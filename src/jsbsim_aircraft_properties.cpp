@@ -27,6 +27,7 @@ constexpr NamedQuantity kQuantities[] = {
     {"aero/alpha-deg", Q::kAlphaDeg},
     {"aero/beta-rad", Q::kBetaRad},
     {"aero/beta-deg", Q::kBetaDeg},
+    {"aero/alpha-wing-rad", Q::kAlphaWingRad},
     {"aero/mag-beta-rad", Q::kMagBetaRad},
     {"aero/mag-beta-deg", Q::kMagBetaDeg},
     {"aero/alphadot-rad_sec", Q::kAlphadotRadSec},
@@ -89,6 +90,19 @@ bool IsSurface(Q q) { return q >= Q::kElevatorRad && q <= Q::kMagRudderRad; }
 void Supply(jsbsim::ProgramCompiler& compiler, ProgramInputs& inputs, const std::string& property,
             Q quantity) {
   inputs.emplace_back(compiler.Input(property), quantity);
+}
+
+// gear/unit[i]/WOW (FGLGear::bind) or gear/wow (FGGroundReactions::bind).
+bool IsWeightOnWheels(const std::string& p) {
+  static constexpr std::string_view kPrefix = "gear/unit[", kSuffix = "]/WOW";
+  if (p == "gear/wow") return true;
+  if (p.size() <= kPrefix.size() + kSuffix.size() || p.compare(0, kPrefix.size(), kPrefix) != 0 ||
+      p.compare(p.size() - kSuffix.size(), kSuffix.size(), kSuffix) != 0)
+    return false;
+  const std::size_t first = kPrefix.size(), last = p.size() - kSuffix.size();
+  for (std::size_t k = first; k < last; ++k)
+    if (p[k] < '0' || p[k] > '9') return false;
+  return true;
 }
 
 // propulsion/engine[i]/NAME (canonical: engine 0 without its index): i and NAME, or -1.
@@ -328,6 +342,10 @@ bool Reader::BindOne(jsbsim::ProgramCompiler& compiler,
       bound = true;
     }
   if (bound || BindPropulsion(compiler, p, inputs)) return false;
+  if (IsWeightOnWheels(p)) {  // FGLGear's WOW: flightsim flies in the air, no gear on the ground
+    compiler.Constant(p, 0.0);
+    return false;
+  }
   if (const std::optional<Q> q = CommandFromSurface(p)) {
     Supply(compiler, inputs, p, *q);
     return false;

@@ -40,7 +40,8 @@ const std::string kEngines = std::string(FLIGHTSIM_TEST_DATA_DIR) + "/jsbsim_pro
 // <fdm_config>, and ROOT/engine/ with the c172p's and 737's engine files (verbatim JSBSim 1.3.3,
 // tests/data/jsbsim_propulsion/engine). Its metrics put AERORP at the CG, so the aerodynamic
 // moments are the ROLL/PITCH/YAW sums themselves.
-std::string ProbeAircraft(const std::string& name, const std::string& body) {
+std::string ProbeAircraft(const std::string& name, const std::string& body,
+                          const std::string& more_metrics = "") {
   const fs::path root = fs::temp_directory_path() / ("flightsim_jsbsim_properties_" + name);
   fs::create_directories(root / "aircraft" / name);
   fs::create_directories(root / "engine");
@@ -54,7 +55,8 @@ std::string ProbeAircraft(const std::string& name, const std::string& body) {
   <metrics>
     <wingarea unit="FT2"> 174 </wingarea>
     <wingspan unit="FT"> 35.8 </wingspan>
-    <chord unit="FT"> 4.9 </chord>
+    <chord unit="FT"> 4.9 </chord>)"
+                      << more_metrics << R"(
     <location name="AERORP" unit="IN"> <x> 42.109982 </x> <y> -1.341105 </y> <z> 37.728378 </z>
     </location>
   </metrics>
@@ -177,6 +179,29 @@ TEST(JsbsimProperties, DirectThrustersReverserIsStowed) {
   const BodyLoads l = LoadsAt(ac, 1524.0, Eigen::Vector3d(100.0, 0, 0), Eigen::Vector3d::Zero(),
                               ControlVector<double>::Zero(), 0.0);
   EXPECT_NEAR(l.aero_moment.x() / kLbfFt, 2.0, 1e-14);  // a unit conversion there and back
+}
+
+// aero/alpha-wing-rad is alpha plus the wing's incidence (FGAerodynamics::Run: alphaw = Alpha +
+// Wingincidence), here 0.05 rad + 2 deg; the weight on any wheel (gear/unit[i]/WOW, gear/wow)
+// is 0: flightsim flies in the air. The probe's roll sum is alphaw, its yaw sum 1 + the WOWs.
+// Exact but for the unit conversions there and back (1e-14).
+TEST(JsbsimProperties, WingAlphaAddsTheIncidenceAndNoWheelCarriesWeight) {
+  const std::string file = ProbeAircraft("alphaw", R"(
+  <aerodynamics>
+    <axis name="ROLL"><function name="aero/probe/roll">
+      <property>aero/alpha-wing-rad</property></function></axis>
+    <axis name="YAW"><function name="aero/probe/yaw"><sum><value>1</value>
+      <property>gear/unit[2]/WOW</property><property>gear/wow</property>
+    </sum></function></axis>
+  </aerodynamics>
+)",
+                                         R"(<wing_incidence unit="DEG"> 2 </wing_incidence>)");
+  const Aircraft ac = LoadAircraft(file).aircraft;
+  const double alpha = 0.05;
+  const BodyLoads l = LoadsAt(ac, 1524.0, Eigen::Vector3d(100.0, 0, 100.0 * std::tan(alpha)),
+                              Eigen::Vector3d::Zero(), ControlVector<double>::Zero(), 0.0);
+  EXPECT_NEAR(l.aero_moment.x() / kLbfFt, alpha + 2.0 * kDegToRad, 1e-14);
+  EXPECT_NEAR(l.aero_moment.z() / kLbfFt, 1.0, 1e-14);
 }
 
 // What JSBSim would not have either stays the reader's one-line error naming the property: a

@@ -16,6 +16,7 @@
 #include "../src/xml_tree.hpp"
 #include "flightsim/errors.hpp"
 #include "flightsim/jsbsim_propulsion.hpp"
+#include "jsbsim_engine_checks.hpp"
 
 namespace flightsim::jsbsim {
 namespace {
@@ -292,36 +293,13 @@ TEST(JsbsimPropulsion, PistonPropellerEqualsJsbsimsOwn) {
   }
 }
 
-// The power balance is solved in double and carried to the Jet by one Newton step: its
-// derivatives are the implicit ones. Against central differences of the double thrust (step
-// 1e-6 in throttle, 1e-4 m/s in speed; truncation and rounding well below the 1e-6 relative
-// tolerance), on the fixed-pitch c172p and the governed pa28.
+// The Jet's derivatives of the thrust are the implicit ones of the power balance
+// (ExpectJetDerivativesMatch), on the fixed-pitch c172p and the governed pa28 at 1524 m.
 TEST(JsbsimPropulsion, PistonJetDerivativesMatchCentralDifferences) {
-  using J = ceres::Jet<double, 2>;
-  for (const char* name : {"c172p", "pa28"}) {
-    const PropulsionRead r = ReadAircraft(Aircraft(name));
-    const Engine& e = r.propulsion.engines[0];
-    const auto cond = [](auto u) {
-      using S = decltype(u);
-      return EngineConditions<S>{S(0.15),
-                                 S(1524.0),
-                                 S(84307.0),
-                                 S(278.24),
-                                 S(1.0555),
-                                 S(334.4),
-                                 Vector3<S>(u, S(0), S(0)),
-                                 Vector3<S>::Zero()};
-    };
-    const Vector3<double> cg = Vector3<double>::Zero();
-    const double thr = 0.7, u = 50.0;
-    const J t = EngineAt(e, cond(J(u, 1)), J(thr, 0), cg).thrust;
-    const auto f = [&](double th, double uu) { return EngineAt(e, cond(uu), th, cg).thrust; };
-    const double d_thr = (f(thr + 1e-6, u) - f(thr - 1e-6, u)) / 2e-6;
-    const double d_u = (f(thr, u + 1e-4) - f(thr, u - 1e-4)) / 2e-4;
-    EXPECT_NEAR(t.a, f(thr, u), 1e-9 * t.a) << name;
-    EXPECT_NEAR(t.v[0], d_thr, 1e-6 * std::fabs(d_thr)) << name;
-    EXPECT_NEAR(t.v[1], d_u, 1e-6 * std::fabs(d_u)) << name;
-  }
+  for (const char* name : {"c172p", "pa28"})
+    testing::ExpectJetDerivativesMatch(ReadAircraft(Aircraft(name)).propulsion.engines[0],
+                                       {0.15, 1524.0, 84307.0, 278.24, 1.0555, 334.4}, 0.7, 50.0,
+                                       name);
 }
 
 // At 14764 ft (4500 m; JSBSim's air there: 1206.181096606 psf, 466.056459751 R, 0.001507702715

@@ -16,6 +16,7 @@
 #include "flightsim/errors.hpp"
 #include "flightsim/jsbsim_propulsion.hpp"
 #include "flightsim/jsbsim_supercharger.hpp"
+#include "jsbsim_engine_checks.hpp"
 
 namespace flightsim::jsbsim {
 namespace {
@@ -153,34 +154,12 @@ TEST(JsbsimSupercharger, SuperchargedEnginesEqualJsbsimsOwn) {
   }
 }
 
-// The boost and its loss carried by the Jet: derivatives of the thrust with throttle and speed
-// against central differences of the double thrust (steps 1e-6 and 1e-4 m/s; truncation and
-// rounding well below the 1e-6 relative tolerance), the Pegasus (boost loss, governed propeller
-// at its pitch stop) and the Wright (takeoff boost off at 0.9).
+// The boost and its loss carried by the Jet (ExpectJetDerivativesMatch): the Pegasus (boost
+// loss, governed propeller at its pitch stop) and the Wright (takeoff boost off at 0.9), 304.8 m.
 TEST(JsbsimSupercharger, JetDerivativesMatchCentralDifferences) {
-  using J = ceres::Jet<double, 2>;
-  for (const Engine& e : {Pegasus(), ReadEngine("WrightGR-2600", "HamiltonStd6243A-3")}) {
-    const auto cond = [](auto u) {
-      using S = decltype(u);
-      return EngineConditions<S>{S(0.2),
-                                 S(304.8),
-                                 S(97717.0),
-                                 S(286.17),
-                                 S(1.1895),
-                                 S(339.1),
-                                 Vector3<S>(u, S(0), S(0)),
-                                 Vector3<S>::Zero()};
-    };
-    const Vector3<double> cg = Vector3<double>::Zero();
-    const double thr = 0.9, u = 68.0;
-    const J t = EngineAt(e, cond(J(u, 1)), J(thr, 0), cg).thrust;
-    const auto f = [&](double th, double uu) { return EngineAt(e, cond(uu), th, cg).thrust; };
-    const double d_thr = (f(thr + 1e-6, u) - f(thr - 1e-6, u)) / 2e-6;
-    const double d_u = (f(thr, u + 1e-4) - f(thr, u - 1e-4)) / 2e-4;
-    EXPECT_NEAR(t.a, f(thr, u), 1e-9 * t.a) << e.name;
-    EXPECT_NEAR(t.v[0], d_thr, 1e-6 * std::fabs(d_thr)) << e.name;
-    EXPECT_NEAR(t.v[1], d_u, 1e-6 * std::fabs(d_u)) << e.name;
-  }
+  for (const Engine& e : {Pegasus(), ReadEngine("WrightGR-2600", "HamiltonStd6243A-3")})
+    testing::ExpectJetDerivativesMatch(e, {0.2, 304.8, 97717.0, 286.17, 1.1895, 339.1}, 0.9, 68.0,
+                                       e.name);
 }
 
 std::string ErrorOf(const std::string& piston_children) {

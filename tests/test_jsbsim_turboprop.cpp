@@ -18,6 +18,7 @@
 #include "flightsim/errors.hpp"
 #include "flightsim/jsbsim_propulsion.hpp"
 #include "flightsim/jsbsim_turboprop.hpp"
+#include "jsbsim_engine_checks.hpp"
 
 namespace flightsim::jsbsim {
 namespace {
@@ -168,37 +169,14 @@ TEST(JsbsimTurboprop, SteadyStatesEqualJsbsimsOwn) {
   }
 }
 
-// The balance is solved in double and carried to the Jet by one Newton step: its derivatives
-// are the implicit ones. Against central differences of the double thrust (step 1e-6 in
-// throttle, 1e-4 m/s in speed; truncation and rounding well below the 1e-6 relative tolerance),
-// on the governed pc7 (pitch solved) and the DHC6 (at its fine-pitch stop: rpm solved).
+// The Jet's derivatives of the thrust are the implicit ones of the power balance
+// (ExpectJetDerivativesMatch), on the governed pc7 (pitch solved) and the DHC6 (at its
+// fine-pitch stop: rpm solved), 1524 m.
 TEST(JsbsimTurboprop, JetDerivativesMatchCentralDifferences) {
-  using J = ceres::Jet<double, 2>;
-  for (const char* name : {"pc7", "DHC6"}) {
-    const PropulsionRead r = ReadAircraft(name);
-    const Engine& e = r.propulsion.engines[0];
-    const auto cond = [](auto u) {
-      using S = decltype(u);
-      return EngineConditions<S>{S(0.18),
-                                 S(1524.0),
-                                 S(84307.0),
-                                 S(278.24),
-                                 S(1.0555),
-                                 S(334.4),
-                                 Vector3<S>(u, S(0), S(0)),
-                                 Vector3<S>::Zero()};
-    };
-    const Vector3<double> cg = Vector3<double>::Zero();
-    const double thr = 0.7, u = 60.0;
-    const J t = EngineAt(e, cond(J(u, 1)), J(thr, 0), cg).thrust;
-    const auto f = [&](double th, double uu) { return EngineAt(e, cond(uu), th, cg).thrust; };
-    const double d_thr = (f(thr + 1e-6, u) - f(thr - 1e-6, u)) / 2e-6;
-    const double d_u = (f(thr, u + 1e-4) - f(thr, u - 1e-4)) / 2e-4;
-    EXPECT_NEAR(t.a, f(thr, u), 1e-9 * t.a) << name;
-    EXPECT_NEAR(t.v[0], d_thr, 1e-6 * std::fabs(d_thr)) << name;
-    EXPECT_NEAR(t.v[1], d_u, 1e-6 * std::fabs(d_u)) << name;
-    EXPECT_NE(t.v[0], 0.0) << name;  // the throttle moves the thrust: the test can fail
-  }
+  for (const char* name : {"pc7", "DHC6"})
+    testing::ExpectJetDerivativesMatch(ReadAircraft(name).propulsion.engines[0],
+                                       {0.18, 1524.0, 84307.0, 278.24, 1.0555, 334.4}, 0.7, 60.0,
+                                       name);
 }
 
 std::string ErrorOf(const std::string& engine) {

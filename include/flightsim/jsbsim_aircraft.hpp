@@ -38,7 +38,8 @@ inline constexpr double kJsbsimRadToDeg = 57.295779513082320876;
 // name's suffix). JSBSim's definitions (src/models/FGAuxiliary.cpp, FGAuxiliary::Run;
 // FGAerodynamics.cpp, FGAerodynamics::Run; FGFCS.cpp, FGFCS::SetDePos ...):
 //   aero/qbar-psf = rho Vt^2 / 2; aero/qbarUW-psf = rho (u^2 + w^2) / 2; qbarUV with u, v;
-//   aero/qbar-area = qbar Sw; aero/alpha-rad = atan2(w, u); aero/beta-rad = atan2(v,
+//   aero/qbar-area = qbar Sw; aero/alpha-rad = atan2(w, u), aero/alpha-wing-rad the same plus
+//   the wing's incidence metrics/iw-rad (FGAerodynamics' alphaw); aero/beta-rad = atan2(v,
 //   sqrt(u^2 + w^2)); aero/mag-beta = |beta|; aero/bi2vel = b / (2 Vt), aero/ci2vel = cbar /
 //   (2 Vt); velocities/p|q|r-aero-rad_sec the body rates relative to the air (flightsim's
 //   air is not rotating: the body rates); velocities/u|v|w-aero-fps the air-relative body
@@ -82,6 +83,7 @@ enum class JsbsimQuantity : int {
   kQbarArea,  // lbf
   kAlphaRad,
   kAlphaDeg,
+  kAlphaWingRad,
   kBetaRad,
   kBetaDeg,
   kMagBetaRad,
@@ -186,6 +188,7 @@ struct JsbsimAerodynamics {
   // StructuralToBody of AERORP: vDXYZcg of FGAerodynamics::Run).
   Eigen::Vector3d rp_from_cg_ft = Eigen::Vector3d::Zero();
   double Sw_sqft = 0, bw_ft = 0, cbarw_ft = 0;
+  double incidence_rad = 0;  // metrics/iw-rad, the wing's incidence (<wing_incidence>)
   // Travel limits of the surfaces in JSBSim's signs (rad), for the -norm properties.
   ControlLimit elevator, left_aileron, right_aileron, rudder;
   bool has_alphadot = false;      // the program reads aero/alphadot-*
@@ -267,6 +270,7 @@ JsbsimQuantities<T> JsbsimQuantitiesAt(const JsbsimAerodynamics& a, const AirDat
   set(Q::kQbarArea, qbar * a.Sw_sqft);
   set(Q::kAlphaRad, air.alpha);
   set(Q::kAlphaDeg, air.alpha * kJsbsimRadToDeg);
+  set(Q::kAlphaWingRad, air.alpha + a.incidence_rad);  // FGAerodynamics::Run: alphaw
   set(Q::kBetaRad, air.beta);
   set(Q::kBetaDeg, air.beta * kJsbsimRadToDeg);
   set(Q::kMagBetaRad, abs(air.beta));

@@ -1,0 +1,52 @@
+// A check shared by the JSBSim engine tests (propulsion, supercharger, turboprop): an engine's
+// thrust through a ceres::Jet against central differences of the double thrust.
+#pragma once
+
+#include <ceres/jet.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "flightsim/jsbsim_propulsion.hpp"
+
+namespace flightsim::jsbsim::testing {
+
+// The still air an engine is checked in (SI): Mach, altitude, pressure, temperature, density
+// and speed of sound, as EngineConditions takes them.
+struct EngineAirPoint {
+  double mach, altitude, pressure, temperature, density, speed_of_sound;
+};
+
+// The balance of a propeller is solved in double and carried to the Jet by one Newton step (a
+// turbine's thrust is a formula): the Jet's derivatives of the thrust with the throttle and the
+// forward speed u must be the implicit ones. Against central differences of the double thrust,
+// steps 1e-6 in throttle and 1e-4 m/s in speed (their truncation and rounding are well below the
+// 1e-6 relative tolerance); the Jet's value is the double's to 1e-9. The throttle must move the
+// thrust (a zero derivative would pass against a flat difference: the check could not fail).
+inline void ExpectJetDerivativesMatch(const Engine& e, const EngineAirPoint& air, double throttle,
+                                      double u, const std::string& label) {
+  using J = ceres::Jet<double, 2>;
+  const auto conditions = [&air](auto speed) {
+    using S = decltype(speed);
+    return EngineConditions<S>{S(air.mach),
+                               S(air.altitude),
+                               S(air.pressure),
+                               S(air.temperature),
+                               S(air.density),
+                               S(air.speed_of_sound),
+                               Vector3<S>(speed, S(0), S(0)),
+                               Vector3<S>::Zero()};
+  };
+  const Vector3<double> cg = Vector3<double>::Zero();
+  const J t = EngineAt(e, conditions(J(u, 1)), J(throttle, 0), cg).thrust;
+  const auto f = [&](double th, double uu) { return EngineAt(e, conditions(uu), th, cg).thrust; };
+  const double d_throttle = (f(throttle + 1e-6, u) - f(throttle - 1e-6, u)) / 2e-6;
+  const double d_u = (f(throttle, u + 1e-4) - f(throttle, u - 1e-4)) / 2e-4;
+  EXPECT_NEAR(t.a, f(throttle, u), 1e-9 * std::fabs(t.a)) << label;
+  EXPECT_NEAR(t.v[0], d_throttle, 1e-6 * std::fabs(d_throttle)) << label;
+  EXPECT_NEAR(t.v[1], d_u, 1e-6 * std::fabs(d_u)) << label;
+  EXPECT_NE(t.v[0], 0.0) << label;
+}
+
+}  // namespace flightsim::jsbsim::testing
