@@ -451,6 +451,25 @@ FORCE_CAUSES = {
     "so Ω_earth sin θ H = 0.05253 N m in M, as measured (0.05247; forces and L equal to "
     "1e-12). An "
     "environment difference, not the model's.",
+    "wrightFlyer1903": "propulsive M, at the size of the dr1's: suspected the same Earth-rate "
+    "term of the propellers' gyroscopic moment (not measured state by state).",
+    "pc7": "propulsive, a turboprop: at dt = 0 (`run_ic`, where these states are read) "
+    "FGTurboProp is in its trim phase, whose power is 0, so JSBSim's loads keep the steady "
+    "rpm's thrust but lose the engine's torque; and `GetSteadyState`'s 0.5 s steps hold the "
+    "engine down by its IELU torque limiter while the propeller is slow (the pc7 at 5,000 ft, "
+    "Mach 0.2, throttle 0.8 stays at 1862 rpm and −380 lbf; run forward in time it governs at "
+    "2200 rpm and 520 lbf). Against JSBSim run forward 60 s the turboprop agrees to 4e-10 "
+    "(ctest `JsbsimTurboprop.SteadyStatesEqualJsbsimsOwn`: pc7 at three states, DHC6, C130).",
+    "pogo-jsbsim": "propulsive X, a turboprop: as the pc7 (JSBSim's trim-phase power and its "
+    "IELU in `GetSteadyState`).",
+    "C130": "propulsive L, four t56 turbines driving propellers: the propellers' rpm that "
+    "`GetSteadyState` leaves depends on the previous state; against JSBSim run forward 60 s "
+    "the turbine-driven propeller agrees to 2e-7 (ctest `JsbsimTurboprop`).",
+    "c172p": "aerodynamic M, through the propwash the aerodynamics read "
+    "(`prop-induced-velocity_fps`): where JSBSim's propeller overspeeds it settles on another "
+    "power balance than flightsim's, as the L17's (a 50-state run: 48 states to 3e-12, two at "
+    "3190 and 3630 rpm in JSBSim with flightsim's thrust 910 against 1238 N and 795 against "
+    "1401 N).",
 }
 
 
