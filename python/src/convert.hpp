@@ -42,14 +42,19 @@ inline py::dict ReIm(std::complex<double> z) {
 template <typename Complex>
 py::dict FiguresDict(const Mode& m, Complex complex) {
   const ModeFigures& f = m.dimensional;
-  return py::dict("name"_a = m.name, "eigenvalue"_a = complex(f.eigenvalue),
-                  "eigenvalue_nondimensional"_a = complex(m.nondimensional.eigenvalue),
-                  "omega_n"_a = Number(f.omega_n), "zeta"_a = Number(f.zeta),
-                  "period"_a = Number(f.period), "time_to_half"_a = Number(f.time_to_half),
-                  "time_to_double"_a = Number(f.time_to_double),
-                  "cycles_to_half"_a = Number(f.cycles_to_half),
-                  "cycles_to_double"_a = Number(f.cycles_to_double),
-                  "log_decrement"_a = Number(f.log_decrement));
+  py::dict d("name"_a = m.name, "eigenvalue"_a = complex(f.eigenvalue),
+             "eigenvalue_nondimensional"_a = complex(m.nondimensional.eigenvalue));
+  if (m.coupled_eigenvalue) d["coupled_eigenvalue"] = complex(*m.coupled_eigenvalue);
+  for (auto [key, value] : {std::pair<const char*, py::object>{"omega_n", Number(f.omega_n)},
+                            {"zeta", Number(f.zeta)},
+                            {"period", Number(f.period)},
+                            {"time_to_half", Number(f.time_to_half)},
+                            {"time_to_double", Number(f.time_to_double)},
+                            {"cycles_to_half", Number(f.cycles_to_half)},
+                            {"cycles_to_double", Number(f.cycles_to_double)},
+                            {"log_decrement", Number(f.log_decrement)}})
+    d[key] = value;
+  return d;
 }
 
 // One MIL-F-8785C verdict as the JSON's handling_qualities.verdicts have it.
