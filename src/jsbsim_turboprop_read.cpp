@@ -3,10 +3,10 @@
 
 #include <vector>
 
+#include "jsbsim_engine_elements.hpp"
+
 namespace flightsim::jsbsim {
 namespace {
-
-using propulsion_read::Fail;
 
 // EnginePowerVC: a <function name="EnginePowerVC"> holding one <table>, or (deprecated in JSBSim)
 // a <table name="EnginePowerVC">, of atmosphere/P-psf and velocities/ve-kts.
@@ -27,7 +27,7 @@ void ReadPowerVc(const xml::Element& e, const std::string& file, TurbopropEngine
     if (table == nullptr) Fail(file, *c, "holds no <table>");
     break;
   }
-  if (table == nullptr) table = propulsion_read::NamedTable(e, "EnginePowerVC");
+  if (table == nullptr) table = NamedTable(e, "EnginePowerVC");
   // JSBSim dereferences EnginePowerVC unchecked (FGTurboProp::Run)
   if (table == nullptr) Fail(file, e, "no EnginePowerVC function or table");
   std::vector<const xml::Element*> vars(2, nullptr);  // row, column
@@ -54,13 +54,12 @@ void ReadPowerVc(const xml::Element& e, const std::string& file, TurbopropEngine
                "': flightsim's EnginePowerVC reads atmosphere/P-psf and velocities/ve-kts only");
     }
   }
-  t->power_vc = propulsion_read::ReadGrid(*table, file, "EnginePowerVC", t->power_vc_inputs.size());
+  t->power_vc = ReadGrid(*table, file, "EnginePowerVC", t->power_vc_inputs.size());
 }
 
 }  // namespace
 
 TurbopropEngine ReadTurboprop(const xml::Element& e, const std::string& file) {
-  using propulsion_read::Plain;
   TurbopropEngine t;
   // FGTurboProp::Load reads every number without a unit conversion (FindElementValueAsNumber):
   // maxpower in hp, ielumaxtorque in ft lbf, whatever their unit attribute says.
@@ -74,10 +73,10 @@ TurbopropEngine ReadTurboprop(const xml::Element& e, const std::string& file) {
     Fail(file, e.Child("maxn1") ? *e.Child("maxn1") : e, "maxn1 must be > idlen1");
   t.ielu_max_torque_ftlbf = Plain(e, "ielumaxtorque", t.ielu_max_torque_ftlbf, file);
   ReadPowerVc(e, file, &t);
-  const xml::Element* rpm_n1 = propulsion_read::NamedTable(e, "EnginePowerRPM_N1");
+  const xml::Element* rpm_n1 = NamedTable(e, "EnginePowerRPM_N1");
   // JSBSim dereferences EnginePowerRPM_N1 unchecked (FGTurboProp::Run)
   if (rpm_n1 == nullptr) Fail(file, e, "no <table name=\"EnginePowerRPM_N1\">");
-  t.power_rpm_n1 = propulsion_read::ReadGrid(*rpm_n1, file, "EnginePowerRPM_N1", 2);
+  t.power_rpm_n1 = ReadGrid(*rpm_n1, file, "EnginePowerRPM_N1", 2);
   return t;
 }
 
