@@ -9,7 +9,13 @@ none, so the air data stay exactly those of the initial condition), and run for 
 spools, manifold pressure and propeller rpm settle (constant to the printed digits from 30 s). It prints one line per
 case: the condition, JSBSim's density altitude (ft) and Mach, engine 0's thrust (lbf) after
 run_ic and after 60 s, N2 or the propeller's rpm, J, C_T and induced velocity, the air data
-(psf, R, slug/ft^3, ft/s), the propulsive force and moments (lbf, lbf ft) and the CG (in).
+(psf, R, slug/ft^3, ft/s), the propulsive force and moments (lbf, lbf ft), the CG (in), and a
+piston engine's manifold pressure, power, supercharger loss and boost speed, the mixture
+position its FCS made of the command (NaN where the engine has none of these).
+
+The supercharged cases (Boeing 314, Short S.23, for tests/test_jsbsim_supercharger.cpp) start
+their engines after run_ic (propulsion/set-running -1, magnetos 3, as tools/jsbsim_compare's
+start_engines): the Boeing 314's engines do not run otherwise.
 """
 import jsbsim
 
@@ -31,6 +37,10 @@ CASES = [
     ("pc7", 2000.0, 0.15, 0.5),
     ("DHC6", 5000.0, 0.18, 0.9),
     ("C130", 5000.0, 0.3, 0.9),
+    ("Boeing314", 2000.0, 0.2, 0.7, True),
+    ("Boeing314", 8000.0, 0.25, 1.0, True),
+    ("Short_S23", 1000.0, 0.2, 1.0, True),
+    ("Short_S23", 6000.0, 0.22, 1.0, True),
 ]
 
 
@@ -42,25 +52,38 @@ def get(fdm, name):
         return float("nan")
 
 
-def run(aircraft, alt_ft, mach, throttle):
+def start_engines(fdm):
+    fdm["propulsion/set-running"] = -1
+    fdm["propulsion/magneto_cmd"] = 3
+
+
+def command(fdm, throttle):
+    for i in range(fdm.get_propulsion().get_num_engines()):
+        fdm[f"fcs/throttle-cmd-norm[{i}]"] = throttle
+        fdm[f"fcs/mixture-cmd-norm[{i}]"] = 1.0
+        fdm[f"fcs/advance-cmd-norm[{i}]"] = 1.0
+
+
+def run(aircraft, alt_ft, mach, throttle, start_after_ic=False):
     fdm = jsbsim.FGFDMExec(None)
     fdm.set_debug_level(0)
     fdm.load_model(aircraft)
     fdm["ic/h-sl-ft"] = alt_ft
     fdm["ic/mach"] = mach
     fdm["ic/gamma-deg"] = 0.0
-    fdm["propulsion/set-running"] = -1
-    n = fdm.get_propulsion().get_num_engines()
-    for i in range(n):
-        fdm[f"fcs/throttle-cmd-norm[{i}]"] = throttle
-        fdm[f"fcs/mixture-cmd-norm[{i}]"] = 1.0
-        fdm[f"fcs/advance-cmd-norm[{i}]"] = 1.0
+    if not start_after_ic:
+        start_engines(fdm)
+    if not start_after_ic:
+        command(fdm, throttle)
     # Freeze the state (integrators "none"): the air data stay those of the initial condition
     # exactly, and the engines settle at it.
     for which in ("rate/rotational", "rate/translational", "position/rotational",
                   "position/translational"):
         fdm[f"simulation/integrator/{which}"] = 0
     fdm.run_ic()
+    if start_after_ic:
+        start_engines(fdm)
+        command(fdm, throttle)
     thrust_ic = fdm["propulsion/engine[0]/thrust-lbs"]
     dt = fdm.get_delta_t()
     for _ in range(int(60.0 / dt)):
@@ -86,6 +109,11 @@ def run(aircraft, alt_ft, mach, throttle):
         f" vi {get(fdm, 'propulsion/engine[0]/prop-induced-velocity_fps'):.9f}"
         f" pitch {get(fdm, 'propulsion/engine[0]/blade-angle'):.9f}"
         f" l {fdm['moments/l-prop-lbsft']:.6f} n {fdm['moments/n-prop-lbsft']:.6f}"
+        f" mixture_pos {get(fdm, 'fcs/mixture-pos-norm[0]'):.12f}"
+        f" map_pa {get(fdm, 'propulsion/engine[0]/map-pa'):.6f}"
+        f" power_hp {get(fdm, 'propulsion/engine[0]/power-hp'):.6f}"
+        f" boostloss_hp {get(fdm, 'propulsion/engine[0]/boostloss-hp'):.6f}"
+        f" boost_speed {get(fdm, 'propulsion/engine[0]/boost-speed'):g}"
     )
 
 

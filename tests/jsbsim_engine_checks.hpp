@@ -1,5 +1,6 @@
-// A check shared by the JSBSim engine tests (propulsion, supercharger, turboprop): an engine's
-// thrust through a ceres::Jet against central differences of the double thrust.
+// What the JSBSim engine tests share (propulsion, supercharger, turboprop): JSBSim's English
+// units, its printed air data as EngineConditions, the one-line error of a propulsion block,
+// and an engine's thrust through a ceres::Jet against central differences.
 #pragma once
 
 #include <ceres/jet.h>
@@ -8,9 +9,47 @@
 #include <cmath>
 #include <string>
 
+#include "../src/jsbsim_propulsion_read.hpp"
+#include "../src/xml_tree.hpp"
+#include "flightsim/errors.hpp"
 #include "flightsim/jsbsim_propulsion.hpp"
 
 namespace flightsim::jsbsim::testing {
+
+inline constexpr double kLbf = 4.4482216152605;  // N, exact (NIST SP 811 B.8)
+inline constexpr double kFt = 0.3048;            // m, exact
+inline constexpr double kPsf = kLbf / (kFt * kFt);
+inline constexpr double kSlugFt3 = kLbf / kFt / (kFt * kFt * kFt);
+
+// The conditions of a state JSBSim printed in its units (psf, R, slug/ft^3, ft/s), still air
+// along body x at u; the density altitude 0 (a turbine's tables read it: set it where needed).
+inline EngineConditions<double> ConditionsFromJsbsim(double mach, double p_psf, double t_r,
+                                                     double rho_slugft3, double a_fps,
+                                                     double u_fps) {
+  return {mach,
+          0.0,
+          p_psf * kPsf,
+          t_r / 1.8,
+          rho_slugft3 * kSlugFt3,
+          a_fps * kFt,
+          Vector3<double>(u_fps * kFt, 0, 0),
+          Vector3<double>::Zero()};
+}
+
+// The error ReadPropulsion gives for the <propulsion> text (of the made-up `file`), checked to be
+// one line; a failure of the test where it reads without one.
+inline std::string PropulsionErrorOf(const std::string& propulsion,
+                                     const std::string& file = "/nowhere/t.xml") {
+  try {
+    ReadPropulsion(*xml::ReadTree(propulsion, file), file);
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    return what;
+  }
+  ADD_FAILURE() << "no error for " << propulsion;
+  return "";
+}
 
 // The still air an engine is checked in (SI): Mach, altitude, pressure, temperature, density
 // and speed of sound, as EngineConditions takes them.

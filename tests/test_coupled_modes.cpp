@@ -19,6 +19,7 @@
 #include "flightsim/linearize.hpp"
 #include "flightsim/modes.hpp"
 #include "jsbsim_root.hpp"
+#include "level_trim.hpp"
 
 namespace flightsim {
 namespace {
@@ -59,11 +60,7 @@ TEST(CoupledModes, C172xModesCarryTheCoupledModelsRoots) {
   const std::string root = JsbsimRoot();
   if (root.empty()) GTEST_SKIP() << "no JSBSim aircraft (set FLIGHTSIM_JSBSIM_ROOT)";
   const LoadedAircraft loaded = LoadAircraft(root + "/aircraft/c172x/c172x.xml");
-  TrimRequest request;
-  Condition c;
-  c.altitude = 1524;
-  c.speed = TrueAirspeedFromCalibrated(90 * 1852.0 / 3600.0, Isa(1524.0));
-  request.condition = c;
+  TrimRequest request = testing::LevelAtKcas(1524.0, 90);
   const ModesAnalysis a =
       AnalyzeModes(loaded.aircraft, TrimAt(loaded.aircraft, request), Axes::kStability);
   EXPECT_GT(a.coupling, kDecoupledBlocksTolerance);

@@ -21,6 +21,7 @@
 #include "flightsim/jsbsim_aircraft.hpp"
 #include "flightsim/types.hpp"
 #include "jsbsim_root.hpp"
+#include "level_trim.hpp"
 
 namespace flightsim {
 namespace {
@@ -176,11 +177,7 @@ TEST(JsbsimAircraft, C172xTrimsAsJsbsimDoes) {
   REQUIRE_JSBSIM(root);
   const Aircraft ac = LoadAircraft(AircraftFile(root, "c172x")).aircraft;
   ASSERT_TRUE(ac.propulsion.jsbsim);
-  TrimRequest r;
-  Condition c;
-  c.altitude = 1524;
-  c.speed = TrueAirspeedFromCalibrated(90 * 1852.0 / 3600.0, Isa(1524.0));
-  r.condition = c;
+  TrimRequest r = testing::LevelAtKcas(1524.0, 90);
   const OperatingPoint op = TrimAt(ac, r);
   ASSERT_TRUE(op.trim);
   EXPECT_NEAR(op.trim->alpha / kDegToRad, 1.385, 0.05);
@@ -199,11 +196,7 @@ TEST(JsbsimAircraft, C172xTrimsAsJsbsimDoes) {
 TEST(JsbsimAircraft, MinisgsGlidesAt50KcasThoughItsSolveLooksStalled) {
   REQUIRE_JSBSIM(root);
   const Aircraft ac = LoadAircraft(AircraftFile(root, "minisgs")).aircraft;
-  TrimRequest r;
-  Condition c;
-  c.altitude = 1524;
-  c.speed = TrueAirspeedFromCalibrated(50 * 1852.0 / 3600.0, Isa(1524.0));
-  r.condition = c;
+  TrimRequest r = testing::LevelAtKcas(1524.0, 50);
   r.glide = true;
   const OperatingPoint op = TrimAt(ac, r);
   ASSERT_TRUE(op.trim);

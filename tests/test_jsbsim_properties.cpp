@@ -24,6 +24,7 @@
 #include "flightsim/jsbsim_aircraft.hpp"
 #include "flightsim/types.hpp"
 #include "jacobian_check.hpp"
+#include "level_trim.hpp"
 
 namespace flightsim {
 namespace {
@@ -400,11 +401,7 @@ TEST(JsbsimProperties, C172pTrimsThroughItsPropwashAsJsbsimDoes) {
                                    "/jsbsim_propulsion/aircraft/c172p/c172p.xml")
                           .aircraft;
   ASSERT_TRUE(ac.aerodynamics->jsbsim->reads_propulsion);
-  TrimRequest r;
-  Condition c;
-  c.altitude = 1524;
-  c.speed = TrueAirspeedFromCalibrated(90 * 1852.0 / 3600.0, Isa(1524.0));
-  r.condition = c;
+  TrimRequest r = testing::LevelAtKcas(1524.0, 90);
   const OperatingPoint op = TrimAt(ac, r);
   ASSERT_TRUE(op.trim);
   EXPECT_NEAR(op.trim->alpha / kDegToRad, 1.286, 0.05);

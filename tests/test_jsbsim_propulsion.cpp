@@ -21,10 +21,13 @@
 namespace flightsim::jsbsim {
 namespace {
 
+using testing::kFt;
+using testing::kLbf;
+using testing::kPsf;
+using testing::kSlugFt3;
+
 namespace fs = std::filesystem;
 
-constexpr double kLbf = 4.4482216152605;  // N, exact (NIST SP 811 B.8)
-constexpr double kFt = 0.3048;
 constexpr double kIn = 0.0254;
 
 const std::string kRoot = std::string(FLIGHTSIM_TEST_DATA_DIR) + "/jsbsim_propulsion";
@@ -336,15 +339,7 @@ TEST(JsbsimPropulsion, FullRichPistonEngineStopsHighUpAndRunsLeaned) {
 
 // Bad inputs: one line naming the file, the element and its line.
 std::string ErrorOf(const std::string& propulsion, const std::string& file = "/nowhere/t.xml") {
-  try {
-    ReadPropulsion(*xml::ReadTree(propulsion, file), file);
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-    return what;
-  }
-  ADD_FAILURE() << "no error for " << propulsion;
-  return "";
+  return testing::PropulsionErrorOf(propulsion, file);
 }
 
 const std::string kDirect = "<thruster><location><x>0</x></location><direct/></thruster>";

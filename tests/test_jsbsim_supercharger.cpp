@@ -1,7 +1,7 @@
 // A JSBSim piston engine's supercharger (include/flightsim/jsbsim_supercharger.hpp, ReadPiston's
 // ReadSupercharger in src/jsbsim_propulsion_read.cpp): the boosted manifold pressure and the
 // boost's power loss by hand, FGPiston's checks on the file's values, the Boeing 314's and the
-// Short S.23's engines against JSBSim 1.3.3's own (scripts/jsbsim_supercharger_compare.py), the
+// Short S.23's engines against JSBSim 1.3.3's own (scripts/jsbsim_propulsion_compare.py), the
 // Jet derivatives, and the bad inputs. The engine files are copied verbatim from JSBSim 1.3.3
 // (tests/data/jsbsim_propulsion/engine/).
 #include <ceres/jet.h>
@@ -21,10 +21,10 @@
 namespace flightsim::jsbsim {
 namespace {
 
-constexpr double kLbf = 4.4482216152605;  // N, exact (NIST SP 811 B.8)
-constexpr double kFt = 0.3048;
-constexpr double kPsf = kLbf / (kFt * kFt);
-constexpr double kSlugFt3 = kLbf / kFt / (kFt * kFt * kFt);
+using testing::kFt;
+using testing::kLbf;
+using testing::kPsf;
+using testing::kSlugFt3;
 
 const std::string kRoot = std::string(FLIGHTSIM_TEST_DATA_DIR) + "/jsbsim_propulsion";
 
@@ -97,7 +97,7 @@ TEST(JsbsimSupercharger, AutomaticSpeedSwitchesBelowTheSwitchPressureLessHystere
   EXPECT_EQ(BoostSpeedAt(s, 80100.0), 0);
 }
 
-// JSBSim 1.3.3's own steady state (scripts/jsbsim_supercharger_compare.py: engines started after
+// JSBSim 1.3.3's own steady state (scripts/jsbsim_propulsion_compare.py: engines started after
 // run_ic, mixture 1, magnetos 3, the state frozen, 60 s; JSBSim's thrust, rpm and power constant
 // to every printed digit by then), engine 0, at JSBSim's own air data (printed) turned to SI by
 // exact factors. Tolerance 1e-8 relative on thrust, rpm and power against their 7 to 10 printed
@@ -128,14 +128,8 @@ TEST(JsbsimSupercharger, SuperchargedEnginesEqualJsbsimsOwn) {
                    : ReadEngine("WrightGR-2600", "HamiltonStd6243A-3");
     e.piston.mixture = p.mixture;
     if (e.propeller.max_pitch == 28.0) e.propeller.min_pitch = 28.0;  // the S.23's coarse pitch
-    const EngineConditions<double> c{p.mach,
-                                     0.0,  // not read by a piston engine
-                                     p.p_psf * kPsf,
-                                     p.t_r / 1.8,
-                                     p.rho_slugft3 * kSlugFt3,
-                                     p.a_fps * kFt,
-                                     Vector3<double>(p.u_fps * kFt, 0, 0),
-                                     Vector3<double>::Zero()};
+    const EngineConditions<double> c =
+        testing::ConditionsFromJsbsim(p.mach, p.p_psf, p.t_r, p.rho_slugft3, p.a_fps, p.u_fps);
     const EngineOutput<double> o = EngineAt(e, c, p.throttle, Vector3<double>::Zero());
     EXPECT_NEAR(o.thrust / kLbf, p.thrust_lbf, 1e-8 * p.thrust_lbf) << p.engine << " " << p.mach;
     EXPECT_NEAR(o.rpm, p.rpm, 1e-8 * p.rpm) << p.engine << " " << p.mach;
@@ -163,19 +157,10 @@ TEST(JsbsimSupercharger, JetDerivativesMatchCentralDifferences) {
 }
 
 std::string ErrorOf(const std::string& piston_children) {
-  const std::string text =
+  return testing::PropulsionErrorOf(
       "<propulsion><engine><piston_engine name=\"p\">\n" + piston_children +
       "</piston_engine><thruster><location><x>0</x></location><propeller/></thruster></engine>"
-      "</propulsion>";
-  try {
-    ReadPropulsion(*xml::ReadTree(text, "/nowhere/t.xml"), "/nowhere/t.xml");
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-    return what;
-  }
-  ADD_FAILURE() << "no error for " << piston_children;
-  return "";
+      "</propulsion>");
 }
 
 TEST(JsbsimSupercharger, MalformedValuesNameFileElementAndLine) {

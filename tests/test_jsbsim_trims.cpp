@@ -8,11 +8,10 @@
 #include <string>
 
 #include "flightsim/aircraft_file.hpp"
-#include "flightsim/airspeed.hpp"
 #include "flightsim/analysis.hpp"
-#include "flightsim/atmosphere.hpp"
 #include "flightsim/types.hpp"
 #include "jsbsim_root.hpp"
+#include "level_trim.hpp"
 
 namespace flightsim {
 namespace {
@@ -32,10 +31,6 @@ OperatingPoint LevelAt(const Aircraft& ac, double altitude, double speed) {
   return TrimAt(ac, r);
 }
 
-double TrueAirspeedAtKcas(double kcas, double altitude) {
-  return TrueAirspeedFromCalibrated(kcas * 1852.0 / 3600.0, Isa(altitude));
-}
-
 // JSBSim 1.3.3's FGTrim on the c172r at 70 KCAS, 5,000 ft (docs/jsbsim-fleet.md, "Trims side by
 // side"): alpha 5.920 deg, elevator -1.969 deg, throttle 0.7521. The issue's bar for alpha is
 // 0.05 deg; the difference left (0.035 deg) is the models' atmospheres and Earths (JSBSim's
@@ -46,7 +41,7 @@ TEST(JsbsimTrims, C172rTrimsWhereJsbsimDoes) {
   const std::string root = JsbsimRoot();
   if (root.empty()) GTEST_SKIP() << "no JSBSim aircraft (set FLIGHTSIM_JSBSIM_ROOT)";
   const Aircraft ac = Fleet(root, "c172r");
-  const OperatingPoint op = LevelAt(ac, 1524.0, TrueAirspeedAtKcas(70, 1524.0));
+  const OperatingPoint op = TrimAt(ac, testing::LevelAtKcas(1524.0, 70));
   ASSERT_TRUE(op.trim);
   EXPECT_NEAR(op.trim->alpha / kDegToRad, 5.920, 0.05);
   EXPECT_NEAR(op.trim->elevator / kDegToRad, -1.969, 0.05);

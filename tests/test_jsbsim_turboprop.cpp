@@ -23,11 +23,12 @@
 namespace flightsim::jsbsim {
 namespace {
 
-constexpr double kLbf = 4.4482216152605;  // N, exact (NIST SP 811 B.8)
-constexpr double kFt = 0.3048;
+using testing::kFt;
+using testing::kLbf;
+using testing::kPsf;
+using testing::kSlugFt3;
+
 constexpr double kIn = 0.0254;
-constexpr double kPsf = kLbf / (kFt * kFt);
-constexpr double kSlugFt3 = kLbf / kFt / (kFt * kFt * kFt);
 constexpr double kLbfFt = kLbf * kFt;
 
 const std::string kRoot = std::string(FLIGHTSIM_TEST_DATA_DIR) + "/jsbsim_propulsion";
@@ -143,14 +144,8 @@ TEST(JsbsimTurboprop, SteadyStatesEqualJsbsimsOwn) {
   };
   for (const JsbsimPoint& p : points) {
     const PropulsionRead r = ReadAircraft(p.aircraft);
-    const EngineConditions<double> c{p.mach,
-                                     0.0,  // a turboprop does not read it
-                                     p.p_psf * kPsf,
-                                     p.t_r / 1.8,
-                                     p.rho_slugft3 * kSlugFt3,
-                                     p.a_fps * kFt,
-                                     Vector3<double>(p.u_fps * kFt, 0, 0),
-                                     Vector3<double>::Zero()};
+    const EngineConditions<double> c =
+        testing::ConditionsFromJsbsim(p.mach, p.p_psf, p.t_r, p.rho_slugft3, p.a_fps, p.u_fps);
     EngineConditions<double> turbine = c;
     turbine.density_altitude = 5000.0 * kFt;  // JSBSim's (printed 5000.000000 ft)
     const Engine& e = r.propulsion.engines[0];
@@ -180,22 +175,13 @@ TEST(JsbsimTurboprop, JetDerivativesMatchCentralDifferences) {
 }
 
 std::string ErrorOf(const std::string& engine) {
-  const std::string file = "/nowhere/t.xml";
   const std::string propulsion =
       "<propulsion><engine>\n<turboprop_engine name=\"tp\">" + engine +
       "</turboprop_engine><thruster><location><x>0</x></location><propeller>"
       "<table name=\"C_THRUST\"><tableData>0 0.1\n1 0.0</tableData></table>"
       "<table name=\"C_POWER\"><tableData>0 0.05\n1 0.01</tableData></table>"
       "</propeller></thruster></engine></propulsion>";
-  try {
-    ReadPropulsion(*xml::ReadTree(propulsion, file), file);
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-    return what;
-  }
-  ADD_FAILURE() << "no error for " << engine;
-  return "";
+  return testing::PropulsionErrorOf(propulsion);
 }
 
 const std::string kRpmN1 =
