@@ -55,6 +55,10 @@ BodyLoads LoadsAt(const Aircraft& aircraft, const LoadsState& state) {
     throw InputError("LoadsState::v_B must be finite with a nonzero airspeed");
   if (!state.w_B.allFinite()) throw InputError("LoadsState::w_B must be finite");
   if (!state.u.allFinite()) throw InputError("LoadsState::u must be finite");
+  if (!state.euler.allFinite()) throw InputError("LoadsState::euler must be finite");
+  const Eigen::Vector3d& e = state.euler;
+  const EarthKinematics<double> kinematics{e.x(), e.y(), e.z(),
+                                           RotationEarthFromBody(e.x(), e.y(), e.z()) * state.v_B};
   const AirData<double> air = ComputeAirData(state.v_B, ambient);
   AeroInputs<double> in = ComputeAeroInputs(aircraft.geometry, air, state.w_B, state.u);
   in.alphadot_hat = state.alphadot * aircraft.geometry.c / (2 * air.V);
@@ -62,7 +66,7 @@ BodyLoads LoadsAt(const Aircraft& aircraft, const LoadsState& state) {
   const PropulsionLoads<double> thrust =
       PropulsionAt(aircraft, air, ambient, state.w_B, state.u, &engines);
   const AeroCoefficients<double> c =
-      AeroCoefficientsAt(aircraft, air, ambient, state.w_B, in, nullptr, &engines);
+      AeroCoefficientsAt(aircraft, air, ambient, kinematics, state.w_B, in, nullptr, &engines);
   const AeroLoads<double> aero =
       AeroLoadsInBodyAxes(aircraft.geometry, air.qbar * aircraft.geometry.S, air.alpha, c);
   return {aero.force_B, aero.moment_B, thrust.force_B, thrust.moment_B};
@@ -70,8 +74,8 @@ BodyLoads LoadsAt(const Aircraft& aircraft, const LoadsState& state) {
 
 BodyLoads LoadsAt(const Aircraft& aircraft, double altitude, const Eigen::Vector3d& v_B,
                   const Eigen::Vector3d& w_B, const ControlVector<double>& u, double alphadot) {
-  return LoadsAt(aircraft,
-                 LoadsState{IsaAmbientAir(altitude, Environment{}), v_B, w_B, u, alphadot});
+  return LoadsAt(aircraft, LoadsState{IsaAmbientAir(altitude, Environment{}), v_B, w_B,
+                                      Eigen::Vector3d::Zero(), u, alphadot});
 }
 
 OperatingPoint TrimAt(const Aircraft& aircraft, const TrimRequest& request) {

@@ -38,6 +38,7 @@ const BlockSchema& StateSchema() {
        {"speed_of_sound", KeyKind::kNumber, true, "", {RangeCheck(0, 1e3, true)}, "m/s"},
        {"uvw", KeyKind::kVector3, true, "", {RangeCheck(-1e4, 1e4)}, "m/s"},
        {"pqr", KeyKind::kVector3, true, "", {RangeCheck(-1e2, 1e2)}, "rad/s"},
+       {"euler", KeyKind::kVector3, false, "", {RangeCheck(-2 * kPi, 2 * kPi)}, "rad"},
        {"alphadot", KeyKind::kNumber, true, "", {RangeCheck(-1e2, 1e2)}, "rad/s"},
        {"elevator", KeyKind::kNumber, true, "", {RangeCheck(-kPi, kPi)}, "rad"},
        {"aileron", KeyKind::kNumber, true, "", {RangeCheck(-kPi, kPi)}, "rad"},
@@ -78,6 +79,7 @@ std::vector<LoadsState> LoadLoadsStates(const std::string& path) {
     if (s.v_B.norm() <= 0)
       reader.Fail(m.KeyLine("uvw"), m.Child("uvw"), "must have a nonzero airspeed, got [0, 0, 0]");
     s.w_B = vector("pqr");
+    if (m.Has("euler")) s.euler = vector("euler");
     s.u << number("elevator"), number("aileron"), number("rudder"), number("throttle");
     s.alphadot = number("alphadot");
     states.push_back(s);

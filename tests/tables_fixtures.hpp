@@ -86,7 +86,9 @@ inline AeroCoefficients<double> CoefficientsAt(const Aircraft& ac, double alpha,
   u << controls.x(), controls.y(), controls.z(), 0.5;
   AeroInputs<double> in = ComputeAeroInputs(ac.geometry, air, w_B, u);
   in.alphadot_hat = alphadot * ac.geometry.c / (2.0 * V);
-  return AeroCoefficientsAt(ac, air, IsaAmbientAir(1000.0, env), w_B, in);
+  // Level, heading north (the attitude only a JSBSim model reads).
+  const EarthKinematics<double> level{0.0, 0.0, 0.0, v_B};
+  return AeroCoefficientsAt(ac, air, IsaAmbientAir(1000.0, env), level, w_B, in);
 }
 
 }  // namespace flightsim::testing

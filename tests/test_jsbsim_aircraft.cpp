@@ -159,7 +159,8 @@ TEST(JsbsimAircraft, C172xAlphadotSlopeIsCLadot) {
       ComputeAeroInputs(ac.geometry, air, w_B, ControlVector<double>::Zero().eval());
   bool matters = false;
   const AeroCoefficients<double> c =
-      AeroCoefficientsAt(ac, air, IsaAmbientAir(1524.0, Environment{}), w_B, in, &matters);
+      AeroCoefficientsAt(ac, air, IsaAmbientAir(1524.0, Environment{}),
+                         EarthKinematics<double>{0.0, 0.0, 0.0, v_B}, w_B, in, &matters);
   EXPECT_TRUE(matters);
   // A difference of two sums of about CL = 0.5: 1e-12.
   EXPECT_NEAR(c.CL_alphadot_hat, 1.7, 1e-12);

@@ -7,6 +7,7 @@
 // reads JSBSim would not have either as one-line errors.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -428,6 +429,71 @@ TEST(JsbsimProperties, C172pJacobianThroughItsPropwashIsExact) {
   u[kThrottle] = 0.73;
   testing::ExpectJetJacobianMatchesCentralDifferences(
       ac, testing::JacobianCheckState(52.0, 0.061, 0.023, 0.0), u, env);
+}
+
+// The attitude and the Earth-relative velocity (FGPropagate's attitude/ and velocities/v-*-fps,
+// FGAuxiliary's flight-path/gamma) on a probe whose body axes are those properties (X, Y, Z
+// forces in lbf; ROLL, PITCH, YAW moments in lbf ft about AERORP = CG). The hand values: v_E =
+// Rz(psi) Ry(theta) Rx(phi) v_B from Eigen's AngleAxis (not flightsim's RotationEarthFromBody),
+// gamma = atan2(-v_down, |(v_north, v_east)|) as FGAuxiliary::Run. Tolerance 1e-12: the same
+// numbers through m/s -> ft/s and lbf -> N and back.
+TEST(JsbsimProperties, AttitudeAndEarthVelocityAreTheState) {
+  const std::string file = ProbeAircraft(
+      "attitude", "  <aerodynamics>\n" + Axis("X", "attitude/roll-rad") +
+                      Axis("Y", "attitude/theta-deg") + Axis("Z", "flight-path/gamma-rad") +
+                      Axis("ROLL", "velocities/v-north-fps") +
+                      Axis("PITCH", "velocities/v-down-fps") +
+                      Axis("YAW", "attitude/heading-true-rad") + "  </aerodynamics>\n");
+  const Aircraft ac = LoadAircraft(file).aircraft;
+  LoadsState s;
+  s.ambient = IsaAmbientAir(1524.0, Environment{});
+  s.v_B = Eigen::Vector3d(60.0, 3.0, 8.0);
+  s.euler = Eigen::Vector3d(0.3, -0.2, 1.1);
+  const BodyLoads l = LoadsAt(ac, s);
+  const Eigen::Matrix3d R_EB = (Eigen::AngleAxisd(1.1, Eigen::Vector3d::UnitZ()) *
+                                Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitY()) *
+                                Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()))
+                                   .toRotationMatrix();
+  const Eigen::Vector3d v_E = R_EB * s.v_B;
+  const double gamma = std::atan2(-v_E.z(), std::hypot(v_E.x(), v_E.y()));
+  EXPECT_NEAR(l.aero_force.x() / kLbf, 0.3, 1e-12);
+  EXPECT_NEAR(l.aero_force.y() / kLbf, -0.2 * 180 / std::acos(-1.0), 1e-12);
+  EXPECT_NEAR(l.aero_force.z() / kLbf, gamma, 1e-12);
+  EXPECT_NEAR(l.aero_moment.x() / kLbfFt, v_E.x() / kFt, 1e-12 * 200);
+  EXPECT_NEAR(l.aero_moment.y() / kLbfFt, v_E.z() / kFt, 1e-12 * 200);
+  EXPECT_NEAR(l.aero_moment.z() / kLbfFt, 1.1, 1e-12);
+  // In the dynamics the same properties come from the state (phi, theta, psi and the
+  // kinematics' r_dot_E): a roll moment of the bank angle, the L410's Clroll = -0.005 qbar S b
+  // phi, gives the trim's linearization a p_dot of phi. Its exact Jacobian against central
+  // differences (jacobian_check.hpp, the state with phi 0.2, theta 0.1), tolerance there.
+  const std::string roll = ProbeAircraft("bank", R"(  <aerodynamics>
+    <axis name="ROLL"><function name="aero/coefficient/Clroll"><product>
+      <property>aero/qbar-psf</property><property>metrics/Sw-sqft</property>
+      <property>metrics/bw-ft</property><property>attitude/roll-rad</property>
+      <value>-0.005</value></product></function></axis>
+    <axis name="LIFT"><function name="aero/probe/CLgamma"><product>
+      <property>aero/qbar-psf</property><property>metrics/Sw-sqft</property>
+      <property>flight-path/gamma-rad</property><value>0.3</value></product></function></axis>
+  </aerodynamics>
+)");
+  const Aircraft bank = LoadAircraft(roll).aircraft;
+  Environment env;
+  env.reference_altitude = 1524.0;
+  testing::ExpectJetJacobianMatchesCentralDifferences(
+      bank, testing::JacobianCheckState(52.0, 0.061, 0.023, 0.0), ControlVector<double>::Zero(),
+      env);
+  const StateVector<double> x = testing::JacobianCheckState(52.0, 0.061, 0.023, 0.0);
+  const ControlVector<double> zero = ControlVector<double>::Zero();
+  StateVector<double> banked = x;
+  banked[kPhi] += 0.1;
+  const double dp_dot =
+      StateDerivative(bank, banked, zero, env)[kP] - StateDerivative(bank, x, zero, env)[kP];
+  // Delta p_dot = Delta L / Ixx (the probe has no Ixz): -0.005 qbar S b (0.1 rad) / 948 slug ft^2,
+  // qbar of the state's airspeed (52 m/s) in the ISA at 1524 m. 1e-9 relative: the units' round
+  // trip and the difference of two evaluations.
+  const double qbar_psf = 0.5 * Isa(1524.0).density * 52.0 * 52.0 / (kLbf / (kFt * kFt));
+  const double expected = -0.005 * qbar_psf * 174 * 35.8 * 0.1 / 948;
+  EXPECT_NEAR(dp_dot, expected, 1e-9 * std::fabs(expected));
 }
 
 }  // namespace

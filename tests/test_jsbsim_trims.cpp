@@ -48,6 +48,23 @@ TEST(JsbsimTrims, C172rTrimsWhereJsbsimDoes) {
   EXPECT_NEAR(op.trim->throttle, 0.7521, 0.005);
 }
 
+// JSBSim 1.3.3's FGTrim on the Boeing314 at 120 KCAS, 5,000 ft (docs/jsbsim-fleet.md): alpha
+// 3.682 deg, elevator -2.525 deg. Its aerodynamics read attitude/roll-rad and pitch-rad (the
+// hull's sponson tables), which flightsim supplies from the state (EarthKinematics); bar and
+// causes as the c172r's above (flightsim's alpha 0.021 deg higher). Not the throttle (JSBSim 0.696,
+// flightsim 0.729): the four governed propellers' thrust differs between the two by up to 5e-2
+// of qbar S at the random states compared (docs/jsbsim-fleet.md, "Forces above 1e-6": JSBSim's
+// governor pitch carried over from the previous state), while the aerodynamics agree to 4e-12.
+TEST(JsbsimTrims, Boeing314TrimsWhereJsbsimDoes) {
+  const std::string root = JsbsimRoot();
+  if (root.empty()) GTEST_SKIP() << "no JSBSim aircraft (set FLIGHTSIM_JSBSIM_ROOT)";
+  const Aircraft ac = Fleet(root, "Boeing314");
+  const OperatingPoint op = TrimAt(ac, testing::LevelAtKcas(1524.0, 120));
+  ASSERT_TRUE(op.trim);
+  EXPECT_NEAR(op.trim->alpha / kDegToRad, 3.682, 0.05);
+  EXPECT_NEAR(op.trim->elevator / kDegToRad, -2.525, 0.05);
+}
+
 // The c172x's trims on either side of 50 m/s (1524 m) had parted: 0.737 of throttle at 49.9 m/s,
 // "no trim: throttle 1.26 is beyond its limit" at 50 (the first guess, alpha and elevator 0 and
 // throttle 0.5, sent the solve onto full throttle, where the engine is flat, and the free solve

@@ -65,11 +65,14 @@ struct BodyLoads {
 
 // One state at which LoadsAt evaluates the models: the air the models read (AmbientAir: the
 // altitude and density altitude their tables read, temperature, pressure, density, speed of
-// sound; SI), the air-relative body velocity v_B (m/s), body rates w_B (rad/s), controls u and
-// alphadot (rad/s, given, not solved).
+// sound; SI), the air-relative body velocity v_B (m/s), body rates w_B (rad/s), controls u,
+// alphadot (rad/s, given, not solved) and the Euler angles (phi, theta, psi; rad; level by
+// default), which a JSBSim model may read (its attitude/ properties; flight-path/gamma of v_B
+// in still air).
 struct LoadsState {
   AmbientAir<double> ambient{};
   Eigen::Vector3d v_B = Eigen::Vector3d::Zero(), w_B = Eigen::Vector3d::Zero();
+  Eigen::Vector3d euler = Eigen::Vector3d::Zero();
   ControlVector<double> u = ControlVector<double>::Zero();
   double alphadot = 0;
 };

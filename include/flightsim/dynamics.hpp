@@ -133,12 +133,14 @@ PropulsionLoads<T> PropulsionAt(const Aircraft& ac, const AirData<T>& air,
 // they do not; a caller that asks for it gets CL_alphadot_hat (a JSBSim model evaluates twice
 // for it).
 // `ambient` is the air the models read (the altitude, the atmosphere's state): the dynamics'
-// ISA (IsaAmbientAir), or another implementation's air for a comparison (LoadsAt).
+// ISA (IsaAmbientAir), or another implementation's air for a comparison (LoadsAt); `kinematics`
+// (attitude, Earth velocity) is read by a JSBSim model only.
 // `propulsion` is what a JSBSim aerodynamics reads of the engines at this state (PropulsionAt's
 // `read`); without it, such an aerodynamics has the propulsion evaluated here first.
 template <typename T>
 AeroCoefficients<T> AeroCoefficientsAt(const Aircraft& ac, const AirData<T>& air,
-                                       const AmbientAir<T>& ambient, const Vector3<T>& w_B,
+                                       const AmbientAir<T>& ambient,
+                                       const EarthKinematics<T>& kinematics, const Vector3<T>& w_B,
                                        const AeroInputs<T>& in, bool* alphadot_matters = nullptr,
                                        const JsbsimPropulsionProperties<T>* propulsion = nullptr) {
   const Aerodynamics& a = *ac.aerodynamics;
@@ -151,7 +153,7 @@ AeroCoefficients<T> AeroCoefficientsAt(const Aircraft& ac, const AirData<T>& air
     JsbsimPropulsionProperties<T> own;
     if (propulsion == nullptr && a.jsbsim->reads_propulsion)
       PropulsionAt(ac, air, ambient, w_B, in.controls, &own);
-    return JsbsimAeroCoefficients(*a.jsbsim, ac.geometry, air, ambient, w_B, in,
+    return JsbsimAeroCoefficients(*a.jsbsim, ac.geometry, air, ambient, kinematics, w_B, in,
                                   alphadot_matters != nullptr,
                                   propulsion != nullptr ? *propulsion : own);
   }
@@ -204,6 +206,9 @@ ModelEvaluation<T> EvaluateModel(const Aircraft& ac, const StateVector<T>& x,
   JsbsimPropulsionProperties<T> engines;
   const PropulsionLoads<T> thrust = PropulsionAt(ac, ev.air, ambient, w_B, u, &engines);
   const Matrix3<T> R_EB = RotationEarthFromBody(phi, theta, psi);
+  // Translational kinematics, notes eq. (2.13): r_dot_E = L_EB V + V_wE.
+  ev.x_dot.template segment<3>(kX) = R_EB * v_B + env.wind_E.template cast<T>();
+  const EarthKinematics<T> kinematics{phi, theta, psi, ev.x_dot.template segment<3>(kX)};
 
   // Everything in the translational acceleration except the aerodynamic force, notes eq. (2.21)
   // with constant-or-slowly-varying wind: v_dot = F/m + g_B - w x v - R_BE wind_rate_E.
@@ -221,14 +226,15 @@ ModelEvaluation<T> EvaluateModel(const Aircraft& ac, const StateVector<T>& x,
   const T Vxz = sqrt(Vxz2);
   bool alphadot_matters = true;
   const AeroCoefficients<T> c0 =
-      AeroCoefficientsAt(ac, ev.air, ambient, w_B, in, &alphadot_matters, &engines);
+      AeroCoefficientsAt(ac, ev.air, ambient, kinematics, w_B, in, &alphadot_matters, &engines);
   const T k_hat = geo.c / (T(2) * V);  // alphadot_hat per alphadot
   const T numerator = -qS * c0.CL * Vxz / T(m) + v_B.x() * a_rest.z() - v_B.z() * a_rest.x();
   const T slope = qS * c0.CL_alphadot_hat * k_hat * Vxz / T(m);
   ev.alphadot = numerator / (Vxz2 + slope);
   in.alphadot_hat = ev.alphadot * k_hat;
-  ev.coefficients =
-      alphadot_matters ? AeroCoefficientsAt(ac, ev.air, ambient, w_B, in, nullptr, &engines) : c0;
+  ev.coefficients = alphadot_matters ? AeroCoefficientsAt(ac, ev.air, ambient, kinematics, w_B, in,
+                                                          nullptr, &engines)
+                                     : c0;
   const AeroCoefficients<T>& c = ev.coefficients;
   const T ca = cos(ev.air.alpha), sa = sin(ev.air.alpha);
 
@@ -239,8 +245,6 @@ ModelEvaluation<T> EvaluateModel(const Aircraft& ac, const StateVector<T>& x,
   // Load factor: force along -z_W, z_W = (-sin alpha, 0, cos alpha) in body axes.
   ev.load_factor = (ev.force_B.x() * sa - ev.force_B.z() * ca) / T(m * kGravity);
 
-  // Translational kinematics, notes eq. (2.13): r_dot_E = L_EB V + V_wE.
-  ev.x_dot.template segment<3>(kX) = R_EB * v_B + env.wind_E.template cast<T>();
   // Force equations, notes eq. (2.21).
   ev.x_dot.template segment<3>(kU) = aero.force_B / T(m) + a_rest;
   // Moment equations, notes eqs. (2.7), (2.22) with the corrected sign of Ixz(p^2 - r^2):
@@ -280,7 +284,12 @@ AeroLoads<T> EvaluateLoads(const Aircraft& ac, const StateVector<T>& x, const Co
   in.alphadot_hat = alphadot * geo.c / (T(2) * air.V);
   JsbsimPropulsionProperties<T> engines;
   const PropulsionLoads<T> thrust = PropulsionAt(ac, air, ambient, w_B, u, &engines);
-  const AeroCoefficients<T> c = AeroCoefficientsAt(ac, air, ambient, w_B, in, nullptr, &engines);
+  const EarthKinematics<T> kinematics{
+      x[kPhi], x[kTheta], x[kPsi],
+      RotationEarthFromBody(x[kPhi], x[kTheta], x[kPsi]) * x.template segment<3>(kU) +
+          env.wind_E.template cast<T>()};
+  const AeroCoefficients<T> c =
+      AeroCoefficientsAt(ac, air, ambient, kinematics, w_B, in, nullptr, &engines);
   AeroLoads<T> loads = AeroLoadsInBodyAxes(geo, air.qbar * geo.S, air.alpha, c);
   loads.force_B += thrust.force_B;
   loads.moment_B += thrust.moment_B;

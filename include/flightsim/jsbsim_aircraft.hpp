@@ -22,6 +22,7 @@
 #include "flightsim/atmosphere.hpp"
 #include "flightsim/daveml_program.hpp"
 #include "flightsim/jsbsim_turboprop.hpp"
+#include "flightsim/rotations.hpp"
 #include "flightsim/types.hpp"
 
 namespace flightsim {
@@ -54,7 +55,10 @@ inline constexpr double kJsbsimRadToDeg = 57.295779513082320876;
 //   -norm = rad over the travel limit on its side; velocities/ve-kts = Vt sqrt(rho / rho0) with
 //   JSBSim's own rho0 (EquivalentAirspeedKts); atmosphere/T-R, P-psf and position/h-sl-ft the
 //   ambient air's (AmbientAir: the dynamics' ISA at the altitude, or JSBSim's own air in a
-//   comparison); velocities/vc-kts, the calibrated airspeed (FGAuxiliary::VcalibratedFromMach: the
+//   comparison); attitude/phi|theta|psi (and roll|pitch|heading-true) the Euler angles
+//   (FGPropagate::bind), velocities/v-north|east|down-fps the velocity relative to the Earth
+//   and flight-path/gamma its angle above the horizontal (FGAuxiliary::Run; EarthKinematics);
+//   velocities/vc-kts, the calibrated airspeed (FGAuxiliary::VcalibratedFromMach: the
 //   Mach number that gives the pitot's impact pressure at JSBSim's standard sea level, times its
 //   sea-level speed of sound; JsbsimCalibratedKts); aero/Re = Vt cbar / nu, nu = mu / rho with
 //   Sutherland's mu = 2.26969e-8 T^1.5 / (T + 198.72) slug/(ft s), T in R
@@ -112,6 +116,17 @@ enum class JsbsimQuantity : int {
   kTemperatureR,
   kPressurePsf,
   kAltitudeFt,  // position/h-sl-ft, and h-agl-ft (the ground at sea level)
+  kPhiRad,      // attitude/phi-rad, roll-rad
+  kThetaRad,    // attitude/theta-rad, pitch-rad
+  kPsiRad,      // attitude/psi-rad, heading-true-rad
+  kPhiDeg,
+  kThetaDeg,
+  kPsiDeg,
+  kGammaRad,  // flight-path/gamma-rad
+  kGammaDeg,
+  kVNorthFps,  // velocities/v-north-fps (FGPropagate's vVel, relative to the Earth)
+  kVEastFps,
+  kVDownFps,
   kElevatorRad,
   kElevatorDeg,
   kElevatorNorm,
@@ -245,11 +260,12 @@ T NormalizedDeflection(const T& rad, const ControlLimit& l) {
 }  // namespace detail
 
 // The properties at air data `air`, the ambient air (its altitude, temperature and pressure),
-// body rates w_B, controls u, alphadot (rad/s) and the propulsion's properties; cl-squared and
-// the load factor 0 (JsbsimLoadsAt sets them).
+// the attitude and Earth velocity, body rates w_B, controls u, alphadot (rad/s) and the
+// propulsion's properties; cl-squared and the load factor 0 (JsbsimLoadsAt sets them).
 template <typename T>
 JsbsimQuantities<T> JsbsimQuantitiesAt(const JsbsimAerodynamics& a, const AirData<T>& air,
-                                       const AmbientAir<T>& ambient, const Vector3<T>& w_B,
+                                       const AmbientAir<T>& ambient,
+                                       const EarthKinematics<T>& kinematics, const Vector3<T>& w_B,
                                        const ControlVector<T>& u, const T& alphadot,
                                        const JsbsimPropulsionProperties<T>& propulsion) {
   using std::abs;
@@ -303,6 +319,18 @@ JsbsimQuantities<T> JsbsimQuantitiesAt(const JsbsimAerodynamics& a, const AirDat
   set(Q::kTemperatureR, ambient.temperature * 1.8);
   set(Q::kPressurePsf, ambient.pressure / kJsbsimPsf);
   set(Q::kAltitudeFt, h_ft);
+  set(Q::kPhiRad, kinematics.phi);
+  set(Q::kThetaRad, kinematics.theta);
+  set(Q::kPsiRad, kinematics.psi);
+  set(Q::kPhiDeg, kinematics.phi * kJsbsimRadToDeg);
+  set(Q::kThetaDeg, kinematics.theta * kJsbsimRadToDeg);
+  set(Q::kPsiDeg, kinematics.psi * kJsbsimRadToDeg);
+  const T gamma = FlightPathAngle(kinematics.v_E);
+  set(Q::kGammaRad, gamma);
+  set(Q::kGammaDeg, gamma * kJsbsimRadToDeg);
+  set(Q::kVNorthFps, kinematics.v_E.x() / kJsbsimFoot);
+  set(Q::kVEastFps, kinematics.v_E.y() / kJsbsimFoot);
+  set(Q::kVDownFps, kinematics.v_E.z() / kJsbsimFoot);
   const T de = u[kElevator], dal = -u[kAileron], dar = u[kAileron], dr = u[kRudder];
   set(Q::kElevatorRad, de);
   set(Q::kElevatorDeg, de * kJsbsimRadToDeg);
@@ -425,12 +453,13 @@ JsbsimLoads<T> JsbsimLoadsAt(const JsbsimAerodynamics& a, JsbsimQuantities<T> q,
 template <typename T>
 AeroCoefficients<T> JsbsimAeroCoefficients(const JsbsimAerodynamics& a, const Geometry& geo,
                                            const AirData<T>& air, const AmbientAir<T>& ambient,
+                                           const EarthKinematics<T>& kinematics,
                                            const Vector3<T>& w_B, const AeroInputs<T>& in,
                                            bool with_alphadot_slope,
                                            const JsbsimPropulsionProperties<T>& propulsion) {
   JsbsimWorkspace<T> w;
   const T adot_per_hat = T(2) * air.V / geo.c;
-  JsbsimQuantities<T> q = JsbsimQuantitiesAt(a, air, ambient, w_B, in.controls,
+  JsbsimQuantities<T> q = JsbsimQuantitiesAt(a, air, ambient, kinematics, w_B, in.controls,
                                              in.alphadot_hat * adot_per_hat, propulsion);
   const auto coefficients = [&](const JsbsimLoads<T>& loads) {
     const T qS = air.qbar * geo.S;

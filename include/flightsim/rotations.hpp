@@ -1,4 +1,5 @@
-// Direction cosine matrices and Euler-angle kinematics, notes §1.2 and §2.3.
+// Direction cosine matrices, Euler-angle kinematics (notes §1.2 and §2.3), the attitude and
+// Earth velocity the models read and the flight-path angle.
 #pragma once
 
 #include <cmath>
@@ -43,6 +44,25 @@ Vector3<T> BodyRatesFromEulerRates(const T& phi, const T& theta, const Vector3<T
   return Vector3<T>(euler_rates.x() - st * euler_rates.z(),
                     cf * euler_rates.y() + ct * sf * euler_rates.z(),
                     -sf * euler_rates.y() + ct * cf * euler_rates.z());
+}
+
+// The aircraft's attitude and velocity relative to the Earth, as an aerodynamic model may read
+// them (a JSBSim model's attitude/, flight-path/ and velocities/v-north|east|down-fps): the Euler
+// angles (rad) and v_E (north, east, down; m/s).
+template <typename T>
+struct EarthKinematics {
+  T phi, theta, psi;
+  Vector3<T> v_E;
+};
+
+// The flight-path angle gamma = atan2(-v_down, |v_horizontal|) of the Earth-relative velocity
+// (JSBSim's FGAuxiliary::Run; the angle of the velocity above the horizontal, the gamma of notes
+// eq. (1.6)).
+template <typename T>
+T FlightPathAngle(const Vector3<T>& v_E) {
+  using std::atan2;
+  using std::sqrt;
+  return atan2(-v_E.z(), sqrt(v_E.x() * v_E.x() + v_E.y() * v_E.y()));
 }
 
 }  // namespace flightsim

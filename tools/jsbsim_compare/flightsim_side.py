@@ -9,7 +9,8 @@ line on stderr):
   handling_qualities.verdicts[].level;
 - `flightsim loads FILE.xml --states STATES.json --json` (docs/cli/loads.md): STATES.json
   holds, per state of the `forces` document, the air data JSBSim had (its "state": altitude,
-  density_altitude, temperature, pressure, density, speed_of_sound, uvw, pqr, alphadot = 0) and
+  density_altitude, temperature, pressure, density, speed_of_sound, uvw, pqr, alphadot = 0,
+  euler) and
   the positions as flightsim's controls (elevator, aileron, rudder, throttle; `states_document`
   says how); the answer is `{"states": [{"aero": {"force": [X, Y, Z], "moment": [L, M, N]},
   "prop": {...}}, ...]}` in N and N m, body axes (x forward, y right, z down), about the CG.
@@ -89,7 +90,7 @@ def modes(binary, xml, altitude_m, cas_mps, glider=False, flying_class=None):
 
 
 AIR_KEYS = ("altitude", "density_altitude", "temperature", "pressure", "density",
-            "speed_of_sound", "uvw", "pqr", "alphadot")
+            "speed_of_sound", "uvw", "pqr", "alphadot", "euler")
 
 
 def aileron_source(xml):
@@ -165,6 +166,10 @@ def states_document(forces_doc, source, used):
                 # results recorded before the harness read atmosphere/density-altitude: JSBSim's
                 # standard day gives the altitude itself (measured: 2e-11 ft apart at 12,345 ft)
                 st[k] = s["altitude"]
+            elif k == "euler" and k not in s:
+                # results recorded before the harness read the attitude: only the models that
+                # read attitude/ properties (Boeing314, L410) need it, and theirs are recorded anew
+                continue
             else:
                 st[k] = s[k]
         st.update(controls(s, source)[0])

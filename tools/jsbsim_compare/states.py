@@ -250,6 +250,7 @@ class StateSetter:
             "qbar": qbar,
             "uvw": [f["velocities/u-aero-fps"] * U.FT, f["velocities/v-aero-fps"] * U.FT,
                     f["velocities/w-aero-fps"] * U.FT],
+            "euler": [f["attitude/phi-rad"], f["attitude/theta-rad"], f["attitude/psi-rad"]],
             "alpha": f["aero/alpha-rad"],
             "beta": f["aero/beta-rad"],
             "alphadot": f["aero/alphadot-rad_sec"],
