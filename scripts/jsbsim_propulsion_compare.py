@@ -15,7 +15,10 @@ position its FCS made of the command (NaN where the engine has none of these).
 
 The supercharged cases (Boeing 314, Short S.23, for tests/test_jsbsim_supercharger.cpp) start
 their engines after run_ic (propulsion/set-running -1, magnetos 3, as tools/jsbsim_compare's
-start_engines): the Boeing 314's engines do not run otherwise.
+start_engines): the Boeing 314's engines do not run otherwise. The Concorde's cases (for
+tests/test_jsbsim_engine_tables.cpp) check its engine's 3-D tables; they run with the fuel frozen
+(propulsion/fuel_freeze): its collector tanks hold 46 lbs each and starve the engines in 60 s
+(its fuel system, which refills them, is not run with the state frozen).
 """
 import jsbsim
 
@@ -41,6 +44,10 @@ CASES = [
     ("Boeing314", 8000.0, 0.25, 1.0, True),
     ("Short_S23", 1000.0, 0.2, 1.0, True),
     ("Short_S23", 6000.0, 0.22, 1.0, True),
+    # 3-D turbine tables (their third key fcs/ground-idle, fcs/intake-subsonic-pos: 0)
+    ("Concorde", 0.0, 0.1, 0.3, False, True),
+    ("Concorde", 5000.0, 0.4, 0.6, False, True),
+    ("Concorde", 40000.0, 1.35, 1.0, False, True),
 ]
 
 
@@ -64,13 +71,15 @@ def command(fdm, throttle):
         fdm[f"fcs/advance-cmd-norm[{i}]"] = 1.0
 
 
-def run(aircraft, alt_ft, mach, throttle, start_after_ic=False):
+def run(aircraft, alt_ft, mach, throttle, start_after_ic=False, freeze_fuel=False):
     fdm = jsbsim.FGFDMExec(None)
     fdm.set_debug_level(0)
     fdm.load_model(aircraft)
     fdm["ic/h-sl-ft"] = alt_ft
     fdm["ic/mach"] = mach
     fdm["ic/gamma-deg"] = 0.0
+    if freeze_fuel:
+        fdm["propulsion/fuel_freeze"] = 1
     if not start_after_ic:
         start_engines(fdm)
     if not start_after_ic:

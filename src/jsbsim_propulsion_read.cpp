@@ -11,6 +11,7 @@
 #include "flightsim/errors.hpp"
 #include "input_file.hpp"
 #include "jsbsim_engine_elements.hpp"
+#include "jsbsim_program.hpp"
 #include "jsbsim_turboprop_read.hpp"
 #include "jsbsim_units.hpp"
 
@@ -72,7 +73,8 @@ Definition Resolve(const xml::Element& e, const std::string& file,
 }
 
 // FGTurbine::Load (src/models/propulsion/FGTurbine.cpp).
-TurbineEngine ReadTurbine(const xml::Element& e, const std::string& file) {
+TurbineEngine ReadTurbine(const xml::Element& e, const std::string& file,
+                          const DeclaredProperties& declared) {
   TurbineEngine t;
   t.mil_thrust = ChildValueInSi(e, "milthrust", Quantity::kForce, t.mil_thrust, file);
   t.max_thrust = ChildValueInSi(e, "maxthrust", Quantity::kForce, t.max_thrust, file);
@@ -96,13 +98,13 @@ TurbineEngine ReadTurbine(const xml::Element& e, const std::string& file) {
   // JSBSim dereferences these lookups without a check (FGTurbine::Run): a file without them
   // cannot run there either.
   if (idle == nullptr) Fail(file, e, "no <function name=\"IdleThrust\">");
-  t.idle_thrust = ReadEngineTable(*idle, file);
+  t.idle_thrust = ReadEngineTable(*idle, file, declared);
   if (mil == nullptr) Fail(file, e, "no <function name=\"MilThrust\">");
-  t.mil_thrust_table = ReadEngineTable(*mil, file);
+  t.mil_thrust_table = ReadEngineTable(*mil, file, declared);
   if (t.augments_at_full_throttle) {
     if (aug == nullptr)
       Fail(file, e, "augmented with augmethod 1 but no <function name=\"AugThrust\">");
-    t.aug_thrust = ReadEngineTable(*aug, file);
+    t.aug_thrust = ReadEngineTable(*aug, file, declared);
   }
   return t;
 }
@@ -400,6 +402,16 @@ PropulsionRead ReadPropulsion(const xml::Element& propulsion, const std::string&
     throw InputError(aircraft_file + ": fuel: " + FormatNumber(*fuel) + " outside [0, 1]");
   const std::vector<std::string> folders = EngineSearchFolders(aircraft_file, engine_dir);
   PropulsionRead out;
+  // FGPropulsion::Load reads its <property> elements before its engines (FGModel::Upload,
+  // FGPropertyReader::Load): a declared property holds its value attribute, 0 without one.
+  DeclaredProperties declared;
+  for (const auto& c : propulsion.children) {
+    if (c->name != "property") continue;
+    const std::string* value = c->Attribute("value");
+    const std::optional<double> v = value ? xml::ParseNumber(xml::Trim(*value)) : 0.0;
+    if (!v) Fail(aircraft_file, *c, "value '" + *value + "' is not a number");
+    declared.emplace(CanonicalProperty(xml::Trim(c->text)), *v);
+  }
   for (const auto& c : propulsion.children) {
     if (c->name == "tank") out.tanks.push_back(ReadTank(*c, aircraft_file, fuel));
     if (c->name != "engine") continue;
@@ -450,7 +462,7 @@ PropulsionRead ReadPropulsion(const xml::Element& propulsion, const std::string&
         Fail(thrust.file, *thrust.root,
              "a turbine_engine drives a direct thruster or a propeller in flightsim");
       engine_model.kind = EngineKind::kTurbine;
-      engine_model.turbine = ReadTurbine(*engine.root, engine.file);
+      engine_model.turbine = ReadTurbine(*engine.root, engine.file, declared);
       engine_model.turbine_drives_propeller = thrust.root->name == "propeller";
       if (engine_model.turbine_drives_propeller) {
         engine_model.propeller = ReadPropeller(*thrust.root, *thruster, thrust.file, aircraft_file);
