@@ -61,8 +61,9 @@ std::string Turbine(const std::string& declare, const std::string& key = "fcs/x"
          kDirect + "</engine></propulsion>";
 }
 
-Engine ReadTurbine(const std::string& propulsion) {
-  return ReadPropulsion(*xml::ReadTree(propulsion, "t.xml"), "/nowhere/t.xml")
+// Turbine(declare)'s engine.
+Engine ReadTurbine(const std::string& declare) {
+  return ReadPropulsion(*xml::ReadTree(Turbine(declare), "t.xml"), "/nowhere/t.xml")
       .propulsion.engines.at(0);
 }
 
