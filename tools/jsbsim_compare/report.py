@@ -109,16 +109,23 @@ def run_aircraft(name, cls, a, forces_docs=None):
 
 def cruise_modes(name, xml, tdoc, binary, glider):
     """flightsim's modes at one cruise point: the middle speed of those flightsim trims (else
-    those JSBSim trims, else 120 KCAS)."""
+    those JSBSim trims, else 120 KCAS); where the modes are not named there (a trim whose
+    blocks' roots merge in the coupled model), the next speeds out from the middle, the first
+    that names them (the first failure reported if none does)."""
     pts = tdoc["points"]
     fs_ok = [p["kcas"] for p in pts if p.get("flightsim", {}).get("trimmed")]
     js_ok = [p["kcas"] for p in pts if effective(p)[0]["trimmed"]]
     pool = fs_ok or js_ok or [120.0]
-    kcas = pool[len(pool) // 2]
-    out = flightsim_side.modes(binary, xml, tdoc["altitude_ft"] * U.FT, kcas * U.KT, glider,
-                               flying_classes.flying_class(name))
-    out["kcas"] = kcas
-    return out
+    middle = len(pool) // 2
+    first = None
+    for kcas in sorted(pool, key=lambda k: (abs(pool.index(k) - middle), k)):
+        out = flightsim_side.modes(binary, xml, tdoc["altitude_ft"] * U.FT, kcas * U.KT, glider,
+                                   flying_classes.flying_class(name))
+        out["kcas"] = kcas
+        if out.get("ok"):
+            return out
+        first = first or out
+    return first
 
 
 def effective(p):
@@ -552,7 +559,8 @@ METHOD = """## How each number is obtained
   `accelerations/udot-ft_sec2` … `rdot-rad_sec2` there (JSBSim's WGS84 rotating Earth: about
   1e-3 m/s² from Earth-rate and gravity terms a flat-Earth model leaves out).
 - **Modes.** `flightsim modes FILE.xml --altitude 1524 --cas V --class C --category B --json`
-  at the middle speed of those flightsim trims; the Level is the worst of its MIL-F-8785C
+  at the middle speed of those flightsim trims (where the modes are not named there, the next
+  speed out from the middle that names them); the Level is the worst of its MIL-F-8785C
   verdicts. A JSBSim file names no class: the harness gives each model the class
   MIL-F-8785C §3.1.1 defines for what it is (`tools/jsbsim_compare/flying_classes.py`: I light
   pistons, primary trainers and gliders; II medium transports; III heavy transports and
