@@ -1,4 +1,6 @@
 // A JSBSim aircraft's <aerodynamics>: its axes and terms compiled (jsbsim_program.hpp).
+#include <algorithm>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <string>
@@ -64,6 +66,17 @@ void Reader::ReadAerodynamics(Aircraft& ac) {
       if (at_cg && index >= 3) Fail(file_, *f, "apply_at_cg is for a force axis");
       (at_cg ? aero_->terms_at_cg[index] : aero_->terms[index]).push_back(slot);
     }
+  }
+  // FGAerodynamics::Load's other children: the reference point's shift is compiled; the stall
+  // hysteresis limits (flightsim flies with stall hysteresis off, aero/stall-hyst-norm 0) and
+  // documentation are not loads; anything else is an error rather than silently left out.
+  for (const Element* shift : Children(aero, "aero_ref_pt_shift_x"))
+    aero_->rp_shift_slot = compiler.Term(RequiredChild(file_, *shift, "function"), file_);
+  for (const Element& c : aero.children) {
+    static const char* const kKnown[] = {"axis",        "function",          "aero_ref_pt_shift_x",
+                                         "alphalimits", "hysteresis_limits", "documentation"};
+    if (std::find(std::begin(kKnown), std::end(kKnown), c.name) == std::end(kKnown))
+      Fail(file_, c, "<" + c.name + "> in <aerodynamics> is not read by flightsim");
   }
   if (static_cast<int>(lift_drag) + static_cast<int>(body_xyz) + static_cast<int>(axial_normal) > 1)
     Fail(file_, aero, "mixes the force axes of LIFT/DRAG, X/Y/Z and AXIAL/NORMAL");

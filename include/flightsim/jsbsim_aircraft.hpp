@@ -202,6 +202,9 @@ struct JsbsimAerodynamics {
   // The aerodynamic reference point from the CG in body axes, ft (FGMassBalance::
   // StructuralToBody of AERORP: vDXYZcg of FGAerodynamics::Run).
   Eigen::Vector3d rp_from_cg_ft = Eigen::Vector3d::Zero();
+  // The slot of <aero_ref_pt_shift_x>'s function, the reference point's shift aft in chords
+  // (FGAerodynamics' AeroRPShift; the Concorde's of Mach), or -1.
+  int rp_shift_slot = -1;
   double Sw_sqft = 0, bw_ft = 0, cbarw_ft = 0;
   double incidence_rad = 0;  // metrics/iw-rad, the wing's incidence (<wing_incidence>)
   // Travel limits of the surfaces in JSBSim's signs (rad), for the -norm properties.
@@ -415,10 +418,13 @@ JsbsimLoads<T> RunJsbsimProgram(const JsbsimAerodynamics& a, const JsbsimQuantit
     moment_mrc[i] = SumOfSlots(a.terms[3 + i], s);
   }
   const Vector3<T> force = to_body(a.force_axes, native, true);
+  // vDXYZcg = RPBody - vDeltaRP, vDeltaRP(eX) = AeroRPShift wingchord aft in the structural
+  // frame, so forward in body x less (FGAerodynamics::Run).
+  Vector3<T> rp_from_cg = a.rp_from_cg_ft.template cast<T>();
+  if (a.rp_shift_slot >= 0) rp_from_cg.x() -= s[a.rp_shift_slot] * a.cbarw_ft;
   JsbsimLoads<T> loads;
   // vMoments = vMomentsMRCBodyXYZ + vDXYZcg x vForces; the at-CG forces are added after.
-  loads.moment =
-      to_body(a.moment_axes, moment_mrc, false) + a.rp_from_cg_ft.template cast<T>().cross(force);
+  loads.moment = to_body(a.moment_axes, moment_mrc, false) + rp_from_cg.cross(force);
   loads.force = force + to_body(a.force_axes, at_cg, true);
   return loads;
 }
