@@ -1,4 +1,5 @@
 // A JSBSim aircraft's <aerodynamics>: its axes and terms compiled (jsbsim_program.hpp).
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -6,20 +7,56 @@
 #include <vector>
 
 #include "flightsim/errors.hpp"
+#include "input_file.hpp"
 #include "jsbsim_aircraft_reader.hpp"
 
 namespace flightsim::detail::fdm_config {
 
+// An <aerodynamics file="NAME"/> as JSBSim's FGModel::Upload reads it: NAME found by
+// FGModel::FindFullPathName (the aircraft's folder only, ".xml" appended unless the name ends
+// so: CheckPathName, src/input_output/FGModelLoader.cpp), a document whose root is
+// <aerodynamics>, its elements taken after the aircraft's element's own. Nothing without a file
+// attribute.
+std::unique_ptr<Element> Reader::AerodynamicsFile(const Element& aero, std::string& path) const {
+  const std::string* name = aero.Attribute("file");
+  if (name == nullptr) return nullptr;
+  const std::string dir = std::filesystem::path(file_).parent_path().string();
+  const std::optional<std::string> found = jsbsim::FindEngineFile(*name, {dir});
+  if (!found)
+    Fail(file_, aero, "aerodynamics file '" + *name + "' not found (looked in " + dir + ")");
+  path = *found;
+  std::string text;
+  try {
+    text = detail::ReadInputFile(path, {"JSBSim aerodynamics file", "a", xml::kMaxFileBytes,
+                                        "the fleet's largest aerodynamics is about 1 MB of XML"});
+  } catch (const InputError& e) {
+    Fail(file_, aero, e.what());
+  }
+  std::unique_ptr<Element> tree = xml::ReadTree(text, path);
+  if (tree->name != "aerodynamics")
+    Fail(path, *tree,
+         "not a JSBSim <aerodynamics> file (named by " + file_ + ":" + std::to_string(aero.line) +
+             ")");
+  return tree;
+}
+
 void Reader::ReadAerodynamics(Aircraft& ac) {
   const Element& aero = RequiredChild(file_, *root_, "aerodynamics");
-  if (aero.Attribute("file") != nullptr)
-    Fail(file_, aero, "an aerodynamics kept in another file is not supported");
+  std::string aero_path;
+  const std::unique_ptr<Element> document = AerodynamicsFile(aero, aero_path);
+  // The elements read and the file each is in: the aircraft's element, then the file's.
+  std::vector<std::pair<const Element*, std::string>> parts = {{&aero, file_}};
+  if (document != nullptr) {
+    parts.emplace_back(document.get(), aero_path);
+    ac.files_read.push_back(aero_path);
+  }
   jsbsim::ProgramCompiler compiler(file_);
   ProgramInputs inputs;
   SupplyProperties(ac, compiler, inputs);
   // Definitions: the aerodynamics' own functions, the systems' functions and components.
-  for (const Element* f : Children(aero, "function"))
-    compiler.Define(jsbsim::CanonicalProperty(AttributeOr(*f, "name")), *f, file_);
+  for (const auto& [part, file] : parts)
+    for (const Element* f : Children(*part, "function"))
+      compiler.Define(jsbsim::CanonicalProperty(AttributeOr(*f, "name")), *f, file);
   for (const Element* f : functions_)
     compiler.Define(jsbsim::CanonicalProperty(AttributeOr(*f, "name")), *f, file_);
   std::map<std::string, std::string> refused;  // property -> why its component is refused
@@ -32,39 +69,40 @@ void Reader::ReadAerodynamics(Aircraft& ac) {
   }
   // The axes and their terms.
   bool lift_drag = false, body_xyz = false, axial_normal = false;
-  for (const Element* axis : Children(aero, "axis")) {
-    const std::string name = AttributeOr(*axis, "name");
-    const std::string frame = AttributeOr(*axis, "frame");
-    int index = -1;
-    if (name == "DRAG" || name == "X" || name == "AXIAL") index = 0;
-    if (name == "SIDE" || name == "Y") index = 1;
-    if (name == "LIFT" || name == "Z" || name == "NORMAL") index = 2;
-    if (name == "ROLL") index = 3;
-    if (name == "PITCH") index = 4;
-    if (name == "YAW") index = 5;
-    if (index < 0)
-      Fail(file_, *axis,
-           "axis name '" + name +
-               "' is not one of LIFT, DRAG, SIDE, X, Y, Z, AXIAL, NORMAL, ROLL, "
-               "PITCH, YAW");
-    lift_drag |= name == "DRAG" || name == "LIFT";
-    body_xyz |= name == "X" || name == "Y" || name == "Z";
-    axial_normal |= name == "AXIAL" || name == "NORMAL";
-    if (!frame.empty() && frame != "BODY" && !(index >= 3 && frame == "STABILITY") &&
-        !(index < 3 && frame == "STABILITY"))
-      Fail(file_, *axis, "frame '" + frame + "' is not supported (BODY or STABILITY)");
-    if (index < 3) {
-      if (frame == "STABILITY") aero_->force_axes = JsbsimAxes::kStability;
-    } else if (frame == "STABILITY") {
-      aero_->moment_axes = JsbsimAxes::kStability;
+  for (const auto& [part, file] : parts)
+    for (const Element* axis : Children(*part, "axis")) {
+      const std::string name = AttributeOr(*axis, "name");
+      const std::string frame = AttributeOr(*axis, "frame");
+      int index = -1;
+      if (name == "DRAG" || name == "X" || name == "AXIAL") index = 0;
+      if (name == "SIDE" || name == "Y") index = 1;
+      if (name == "LIFT" || name == "Z" || name == "NORMAL") index = 2;
+      if (name == "ROLL") index = 3;
+      if (name == "PITCH") index = 4;
+      if (name == "YAW") index = 5;
+      if (index < 0)
+        Fail(file, *axis,
+             "axis name '" + name +
+                 "' is not one of LIFT, DRAG, SIDE, X, Y, Z, AXIAL, NORMAL, ROLL, "
+                 "PITCH, YAW");
+      lift_drag |= name == "DRAG" || name == "LIFT";
+      body_xyz |= name == "X" || name == "Y" || name == "Z";
+      axial_normal |= name == "AXIAL" || name == "NORMAL";
+      if (!frame.empty() && frame != "BODY" && !(index >= 3 && frame == "STABILITY") &&
+          !(index < 3 && frame == "STABILITY"))
+        Fail(file, *axis, "frame '" + frame + "' is not supported (BODY or STABILITY)");
+      if (index < 3) {
+        if (frame == "STABILITY") aero_->force_axes = JsbsimAxes::kStability;
+      } else if (frame == "STABILITY") {
+        aero_->moment_axes = JsbsimAxes::kStability;
+      }
+      for (const Element* f : Children(*axis, "function")) {
+        const int slot = compiler.Term(*f, file);
+        const bool at_cg = AttributeOr(*f, "apply_at_cg") == "true";
+        if (at_cg && index >= 3) Fail(file, *f, "apply_at_cg is for a force axis");
+        (at_cg ? aero_->terms_at_cg[index] : aero_->terms[index]).push_back(slot);
+      }
     }
-    for (const Element* f : Children(*axis, "function")) {
-      const int slot = compiler.Term(*f, file_);
-      const bool at_cg = AttributeOr(*f, "apply_at_cg") == "true";
-      if (at_cg && index >= 3) Fail(file_, *f, "apply_at_cg is for a force axis");
-      (at_cg ? aero_->terms_at_cg[index] : aero_->terms[index]).push_back(slot);
-    }
-  }
   if (static_cast<int>(lift_drag) + static_cast<int>(body_xyz) + static_cast<int>(axial_normal) > 1)
     Fail(file_, aero, "mixes the force axes of LIFT/DRAG, X/Y/Z and AXIAL/NORMAL");
   if (aero_->force_axes != JsbsimAxes::kStability)

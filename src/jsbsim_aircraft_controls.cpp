@@ -47,14 +47,10 @@ bool IsComponent(std::string_view name) {
 
 }  // namespace
 
-// A component's properties as FGFCSComponent binds them: "fcs/" + name when the name holds no
-// '/', else the name; and each <output>.
+// A component's properties as FGFCSComponent binds them: its name's (jsbsim::ComponentProperty)
+// and each <output>.
 std::vector<std::string> ComponentProperties(const Element& c) {
-  std::vector<std::string> out;
-  std::string name = AttributeOr(c, "name");
-  if (!name.empty())
-    out.push_back(
-        jsbsim::CanonicalProperty(name.find('/') == std::string::npos ? "fcs/" + name : name));
+  std::vector<std::string> out = {jsbsim::ComponentProperty(AttributeOr(c, "name"))};
   for (const Element* o : Children(c, "output"))
     out.push_back(jsbsim::CanonicalProperty(xml::Trim(o->text)));
   return out;

@@ -82,8 +82,10 @@ class Reader {
   bool UnwrittenNorm(const std::string& property, Q quantity) const;
   bool NormFromRad(const std::string& property, Q quantity) const;
 
-  // The aerodynamics' axes and terms (src/jsbsim_aircraft_aero.cpp).
+  // The aerodynamics' axes and terms (src/jsbsim_aircraft_aero.cpp); the file an
+  // <aerodynamics file=...> names, read (its path in `path`), or nothing.
   void ReadAerodynamics(Aircraft& ac);
+  std::unique_ptr<Element> AerodynamicsFile(const Element& aero, std::string& path) const;
 
   std::string file_;
   JsbsimOptions options_;

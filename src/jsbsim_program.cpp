@@ -25,6 +25,16 @@ std::string CanonicalProperty(std::string_view name) {
   return s;
 }
 
+std::string ComponentProperty(std::string_view name) {
+  std::string s = xml::Trim(name);
+  if (s.find('/') != std::string::npos) return CanonicalProperty(s);
+  for (char& c : s)
+    c = std::isspace(static_cast<unsigned char>(c))
+            ? '-'
+            : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s.empty() ? "fcs" : "fcs/" + s;
+}
+
 namespace detail {
 
 std::string Where(const std::string& file, const Element& e) {

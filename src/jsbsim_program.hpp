@@ -47,6 +47,14 @@ namespace flightsim::jsbsim {
 // "/fdm/jsbsim/aero/qbar-psf" -> "aero/qbar-psf". No sign: strip a leading '-' before.
 std::string CanonicalProperty(std::string_view name);
 
+// The property a flight-control component with the name attribute `name` binds, canonical
+// (JSBSim's FGFCSComponent::bind): "fcs/" + the name in lower case with blanks as '-'
+// (FGPropertyManager::mkPropertyName) when it holds no '/', else the name. A component with no
+// name, or an empty one, binds "fcs/", which SimGear's find_node_aux resolves to the node "fcs"
+// itself (an empty last token is skipped): JSBSim runs it and writes its value there and to
+// its <output>s.
+std::string ComponentProperty(std::string_view name);
+
 class ProgramCompiler {
  public:
   // `file`: the model file, named in messages that no single element owns.
@@ -70,9 +78,10 @@ class ProgramCompiler {
   // Registers a flight-control component (<fcs_function>, <summer>, <pure_gain>,
   // <scheduled_gain>, <switch>, <aerosurface_scale>, <kinematic>, <lag_filter>,
   // <lead_lag_filter>, <washout_filter>, ... as JSBSim's FGFCS reads them in a <channel>) at its
-  // steady state, as the definition of its properties: "fcs/" + its name when the name holds
-  // no '/' (JSBSim's FGFCSComponent::bind), else the name; and each <output>. An integrator or
-  // another component with no steady state is an InputError naming it.
+  // steady state, as the definition of its properties: ComponentProperty of its name, and each
+  // <output>, each holding this component's own value (FGFCSComponent::SetOutput) even where
+  // another component writes the same name. An integrator or another component with no steady
+  // state is an InputError naming it.
   void DefineComponent(const xml::Element& component, const std::string& file);
 
   // A <function> whose value the caller reads (a term of an aerodynamic axis): its slot,

@@ -8,6 +8,8 @@
 //   its input through its dead band and bias; a <delay> changes nothing. An integrator, a PID
 //   and a filter with a pole at 0 have no steady state: refused.
 #include <functional>
+#include <utility>
+#include <vector>
 
 #include "jsbsim_program_emit.hpp"
 
@@ -412,29 +414,34 @@ class ComponentCompiler {
 
 void DefineComponent(Registry& registry, const Element& component, const std::string& file) {
   const std::string* name = component.Attribute("name");
-  if (name == nullptr || xml::Trim(*name).empty()) Fail(file, component, "name missing");
-  // FGFCSComponent::bind: "fcs/" + the name, lower case, blanks as '-', unless it is a path.
-  std::string property = xml::Trim(*name);
-  if (property.find('/') == std::string::npos) {
-    for (char& ch : property)
-      ch = std::isspace(static_cast<unsigned char>(ch))
-               ? '-'
-               : static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    property = "fcs/" + property;
-  }
-  const int slot = registry.SlotOf(BoundName(file, component, property));
+  const int named =
+      registry.SlotOf(BoundName(file, component, ComponentProperty(name != nullptr ? *name : "")));
+  std::vector<std::pair<int, const Element*>> outputs;
+  for (const auto& out : component.children)
+    if (out->name == "output") {
+      const int slot = registry.SlotOf(PropertyName(file, *out, out->text));
+      if (slot != named) outputs.emplace_back(slot, out.get());
+    }
+  const std::string where = Where(file, component);
   ComponentCompiler compiler(registry, component, file);
   compiler.Output();
-  const std::string where = Where(file, component);
-  registry.Define(slot, compiler.emitter().Finish(slot), where, true);
-  // Each <output> property takes the same value.
-  for (const auto& out : component.children) {
-    if (out->name != "output") continue;
-    const int copy = registry.SlotOf(PropertyName(file, *out, out->text));
-    if (copy == slot) continue;
+  if (outputs.empty()) {
+    registry.Define(named, compiler.emitter().Finish(named), where, true);
+    return;
+  }
+  // FGFCSComponent::SetOutput writes the component's own Output to its name's property and to
+  // each <output>: the value goes to a slot of the component's own, which they copy, so an
+  // <output> keeps it where another component writes the same name (the P-51D's two
+  // fcs/sine-wave-generator, each with its own output).
+  const int value = registry.SlotOf("<" + component.name + ">@" + file + ":" + std::to_string(component.line));
+  registry.Define(value, compiler.emitter().Finish(value), where);
+  outputs.emplace_back(named, &component);
+  for (const auto& [slot, at] : outputs) {
     Emitter load(registry, file);
-    load.Property(*out, registry.slots[slot].id);
-    registry.Define(copy, load.Finish(copy), Where(file, *out), true);
+    load.Emit(Op::kLoad, +1, value);
+    Fragment copy = load.Finish(slot);
+    copy.reads.push_back(Read{value, Where(file, *at)});
+    registry.Define(slot, std::move(copy), Where(file, *at), true);
   }
 }
 

@@ -3,12 +3,19 @@
 // per test).
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "flightsim/daveml_program.hpp"
 #include "jsbsim_program_cases.hpp"
 
 namespace flightsim {
 namespace {
 
 using testing::F;
+using testing::Inputs;
 using testing::P;
 using testing::V;
 using testing::Value;
@@ -104,6 +111,67 @@ TEST(JsbsimProgram, ComponentsAtSteadyState) {
                   "</clipto></actuator>",
                   {{"a", 1}}, true),
             0.75);  // 1 - 0.5 + 0.25
+}
+
+// The property FGFCSComponent::bind gives a name: fcs/ + the name in lower case with blanks as
+// '-' (FGPropertyManager::mkPropertyName), a path as it stands, and no name "fcs/", which
+// SimGear's find_node_aux resolves to the node "fcs" (checked in JSBSim 1.3.3: the Pterosaur's
+// unnamed summer leaves /fdm/jsbsim/fcs a node with a value).
+TEST(JsbsimProgram, ComponentPropertyIsJsbsimsBinding) {
+  EXPECT_EQ(jsbsim::ComponentProperty("Wing Position Updater"), "fcs/wing-position-updater");
+  EXPECT_EQ(jsbsim::ComponentProperty("systems/BLC/switch"), "systems/BLC/switch");
+  EXPECT_EQ(jsbsim::ComponentProperty(""), "fcs");
+  EXPECT_EQ(jsbsim::ComponentProperty("  "), "fcs");
+}
+
+// The value of `property` after `components` (the children of one element) are defined with
+// `inputs` set; "" and the message when the compile refuses.
+std::pair<double, std::string> ValueOf(const std::string& components, const Inputs& inputs,
+                                       const std::string& property) {
+  const std::unique_ptr<xml::Element> tree = xml::ReadTree(components, testing::kFile);
+  jsbsim::ProgramCompiler compiler(testing::kFile);
+  std::vector<int> slots;
+  for (const auto& [p, v] : inputs) slots.push_back(compiler.Input(p));
+  for (const auto& c : tree->children) compiler.DefineComponent(*c, testing::kFile);
+  const int out = compiler.Require(property);
+  try {
+    const daveml::Model model = compiler.Compile();
+    daveml::Workspace<double> w(model);
+    for (std::size_t i = 0; i < slots.size(); ++i) w.slots[slots[i]] = inputs[i].second;
+    daveml::Evaluate(model, w);
+    return {w.slots[out], ""};
+  } catch (const InputError& e) {
+    return {0.0, e.what()};
+  }
+}
+
+// A component with no name (the Pterosaur's Wing Motion.xml summer) runs as any other: its
+// <output> and the node "fcs" hold its value (0.25 + 0.5, exact).
+TEST(JsbsimProgram, UnnamedComponentWritesItsOutputAndFcs) {
+  const std::string summer =
+      "<a><summer><input>a</input><input>b</input><output>out/s</output></summer></a>";
+  EXPECT_EQ(ValueOf(summer, {{"a", 0.25}, {"b", 0.5}}, "out/s").first, 0.75);
+  EXPECT_EQ(ValueOf(summer, {{"a", 0.25}, {"b", 0.5}}, "fcs").first, 0.75);
+}
+
+// Two components of one name, each with its own <output> (the P-51D's alpha-buffet.xml "Sine
+// Wave Generator" and compressability.xml "fcs/sine-wave-generator"): FGFCSComponent::SetOutput
+// writes each one's Output to its name and its outputs, so each output holds its own
+// component's value (2 * 3 and 5 + 2, exact) and only the name they share is refused where read.
+TEST(JsbsimProgram, OutputsOfComponentsSharingANameHoldTheirOwn) {
+  const std::string two =
+      "<a><pure_gain name=\"Sine Wave Generator\"><input>a</input><gain>2</gain>"
+      "<output>out/first</output></pure_gain>\n"
+      "<summer name=\"fcs/sine-wave-generator\"><input>b</input><bias>2</bias>"
+      "<output>out/second</output></summer></a>";
+  const Inputs inputs = {{"a", 3}, {"b", 5}};
+  EXPECT_EQ(ValueOf(two, inputs, "out/first"), std::pair(6.0, std::string()));
+  EXPECT_EQ(ValueOf(two, inputs, "out/second"), std::pair(7.0, std::string()));
+  const std::string shared = ValueOf(two, inputs, "fcs/sine-wave-generator").second;
+  EXPECT_NE(shared.find("test.xml:1: pure_gain: property 'fcs/sine-wave-generator' is written by "
+                        "two components (test.xml:2: summer too)"),
+            std::string::npos)
+      << shared;
 }
 }  // namespace
 }  // namespace flightsim

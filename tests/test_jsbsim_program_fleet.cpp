@@ -263,20 +263,14 @@ TEST(JsbsimProgramFleet, FcsOutputsTheAerodynamicsReads) {
       std::printf("%s: FCS computes%s; from%s\n", dir.path().filename().c_str(), computed.c_str(),
                   leaves.c_str());
     } catch (const InputError& e) {
-      // The P-51D's buffet (systems/alpha_buffet/*) reads a sine wave of simulation time that
-      // two of its system files write: no steady state; the aircraft reader sets it.
-      const bool p51d =
-          dir.path().filename() == "p51d" && std::string(e.what()).find(
-                                                 "'fcs/sine-wave-generator' is written by two "
-                                                 "components") != std::string::npos;
-      if (!p51d) ADD_FAILURE() << e.what();
+      ADD_FAILURE() << e.what();
     }
     if (!refused.empty())
       std::printf("  components refused (not needed by the aerodynamics):%s\n", refused.c_str());
   }
   std::printf("%d of %d aircraft whose aerodynamics reads FCS outputs compile them\n", compiled,
               aircraft);
-  EXPECT_EQ(compiled, aircraft - 1);
+  EXPECT_EQ(compiled, aircraft);
 }
 
 }  // namespace

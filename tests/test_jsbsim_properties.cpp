@@ -388,6 +388,69 @@ TEST(JsbsimProperties, SystemFileSwitchReadsFlapsAndN2) {
       << m;
 }
 
+// An <aerodynamics file="NAME"/> (the Short S.23's Systems/datcom_aero.xml), found as
+// FGModel::FindFullPathName finds it: in the aircraft's folder, ".xml" appended. As
+// FGModel::Upload, the file's elements come after the aircraft's element's own: PITCH is the
+// sum of the element's 3 and the file's 2 lbf ft, ROLL the file's function of 4 (exact); a
+// function the file defines is read by the file's axis. A name found nowhere, a file whose
+// root is not <aerodynamics>, and an error inside the file are one line naming their file (the
+// probe's <aerodynamics> is on line 17 of ProbeAircraft's file).
+TEST(JsbsimProperties, AerodynamicsFileIsReadFromTheAircraftsFolder) {
+  const std::string file = ProbeAircraft("aero_file", R"(  <aerodynamics file="Systems/probe_aero">
+    <axis name="PITCH"><function name="aero/probe/own"><value>3</value></function></axis>
+  </aerodynamics>
+)");
+  const fs::path systems = fs::path(file).parent_path() / "Systems";
+  fs::create_directories(systems);
+  const fs::path aero = systems / "probe_aero.xml";
+  const auto write = [&](const std::string& text) { std::ofstream(aero) << text; };
+  write(R"(<?xml version="1.0"?>
+<aerodynamics>
+  <function name="aero/probe/four"><product><value>2</value><value>2</value></product></function>
+  <axis name="ROLL"><function name="aero/probe/roll"><property>aero/probe/four</property>
+  </function></axis>
+  <axis name="PITCH"><function name="aero/probe/pitch"><value>2</value></function></axis>
+</aerodynamics>
+)");
+  const Aircraft ac = LoadAircraft(file).aircraft;
+  EXPECT_NE(std::find(ac.files_read.begin(), ac.files_read.end(), aero.string()),
+            ac.files_read.end());
+  const BodyLoads l = LoadsAt(ac, 1524.0, Eigen::Vector3d(50.0, 0, 0), Eigen::Vector3d::Zero(),
+                              ControlVector<double>::Zero(), 0.0);
+  EXPECT_NEAR(l.aero_moment.x() / kLbfFt, 4.0, 1e-14);  // through N m and back
+  EXPECT_NEAR(l.aero_moment.y() / kLbfFt, 5.0, 1e-14);
+  write("<aerodynamics>\n  <axis name=\"SPIN\"/>\n</aerodynamics>\n");
+  EXPECT_EQ(ErrorOf(file), aero.string() +
+                               ":2: <axis>: axis name 'SPIN' is not one of LIFT, DRAG, SIDE, X, "
+                               "Y, Z, AXIAL, NORMAL, ROLL, PITCH, YAW");
+  write("<system name=\"x\"/>\n");
+  EXPECT_EQ(
+      ErrorOf(file),
+      aero.string() + ":1: <system>: not a JSBSim <aerodynamics> file (named by " + file + ":17)");
+  fs::remove(aero);
+  EXPECT_EQ(ErrorOf(file), file +
+                               ":17: <aerodynamics>: aerodynamics file 'Systems/probe_aero' "
+                               "not found (looked in " +
+                               fs::path(file).parent_path().string() + ")");
+}
+
+// The Pterosaur's unnamed summer (Systems/Wing Motion.xml) in an aircraft's flight controls:
+// JSBSim runs it and writes its <output>, which the aerodynamics reads (ROLL = 2 + 0.5, exact).
+TEST(JsbsimProperties, UnnamedComponentsOutputIsRead) {
+  const std::string file = ProbeAircraft("unnamed", R"(  <flight_control name="probe">
+    <channel name="probe">
+      <summer><input>aero/probe/two</input><bias>0.5</bias><output>fcs/probe-sum</output></summer>
+    </channel>
+  </flight_control>
+  <aerodynamics>
+    <function name="aero/probe/two"><value>2</value></function>
+)" + Axis("ROLL", "fcs/probe-sum") + "  </aerodynamics>\n");
+  const Aircraft ac = LoadAircraft(file).aircraft;
+  const BodyLoads l = LoadsAt(ac, 1524.0, Eigen::Vector3d(50.0, 0, 0), Eigen::Vector3d::Zero(),
+                              ControlVector<double>::Zero(), 0.0);
+  EXPECT_NEAR(l.aero_moment.x() / kLbfFt, 2.5, 1e-14);  // through N m and back
+}
+
 // The c172p (tests/data/jsbsim_propulsion, verbatim JSBSim 1.3.3), whose lift and pitching
 // moment read the propeller's induced velocity (its propwash over the wing and tail), trims
 // level at 5,000 ft and 90 KCAS through those properties (the trim's Jets carry their
