@@ -28,7 +28,7 @@ std::unique_ptr<Element> Reader::AerodynamicsFile(const Element& aero, std::stri
   std::string text;
   try {
     text = detail::ReadInputFile(path, {"JSBSim aerodynamics file", "a", xml::kMaxFileBytes,
-                                        "the fleet's largest aerodynamics is about 1 MB of XML"});
+                                        "the Short S.23's datcom_aero.xml is 59 kB"});
   } catch (const InputError& e) {
     Fail(file_, aero, e.what());
   }
