@@ -115,7 +115,9 @@ void Reader::ReadAerodynamics(Aircraft& ac) {
       aero_->rp_shift_slot = compiler.Term(RequiredChild(file, *shift, "function"), file);
     for (const auto& c : part->children)
       if (std::find(std::begin(kKnown), std::end(kKnown), c->name) == std::end(kKnown))
-        Fail(file, *c, "<" + c->name + "> in <aerodynamics> is not read by flightsim");
+        Fail(file, *c,
+             "not an element of <aerodynamics> flightsim reads (axis, function, "
+             "aero_ref_pt_shift_x, alphalimits, hysteresis_limits, documentation)");
   }
   if (static_cast<int>(lift_drag) + static_cast<int>(body_xyz) + static_cast<int>(axial_normal) > 1)
     Fail(file_, aero, "mixes the force axes of LIFT/DRAG, X/Y/Z and AXIAL/NORMAL");

@@ -106,10 +106,11 @@ void Supply(jsbsim::ProgramCompiler& compiler, ProgramInputs& inputs, const std:
   inputs.emplace_back(compiler.Input(property), quantity);
 }
 
-// gear/unit[i]/WOW (FGLGear::bind) or gear/wow (FGGroundReactions::bind).
+// gear/unit[i]/WOW (FGLGear::bind; unit 0 canonical without its index, gear/unit/WOW) or
+// gear/wow (FGGroundReactions::bind).
 bool IsWeightOnWheels(const std::string& p) {
   static constexpr std::string_view kPrefix = "gear/unit[", kSuffix = "]/WOW";
-  if (p == "gear/wow") return true;
+  if (p == "gear/wow" || p == "gear/unit/WOW") return true;
   if (p.size() <= kPrefix.size() + kSuffix.size() || p.compare(0, kPrefix.size(), kPrefix) != 0 ||
       p.compare(p.size() - kSuffix.size(), kSuffix.size(), kSuffix) != 0)
     return false;
@@ -358,6 +359,15 @@ bool Reader::BindOne(jsbsim::ProgramCompiler& compiler,
   if (bound || BindPropulsion(compiler, p, inputs)) return false;
   if (IsWeightOnWheels(p)) {  // FGLGear's WOW: flightsim flies in the air, no gear on the ground
     compiler.Constant(p, 0.0);
+    return false;
+  }
+  if (p == "simulation/sim-time-sec") {
+    // FGFDMExec's clock: a steady state has no time; 0, JSBSim's at run_ic (the p51d's buffet
+    // sines, strength sin(2 pi f t), are then 0, their mean over a period).
+    compiler.Constant(p, 0.0);
+    warnings_.push_back(file_ +
+                        ": the aerodynamics reads simulation/sim-time-sec, which a steady "
+                        "state does not have; it is 0 (JSBSim's at run_ic)");
     return false;
   }
   if (const std::optional<Q> q = CommandFromSurface(p)) {

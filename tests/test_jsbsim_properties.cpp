@@ -559,5 +559,31 @@ TEST(JsbsimProperties, AttitudeAndEarthVelocityAreTheState) {
   EXPECT_NEAR(dp_dot, expected, 1e-9 * std::fabs(expected));
 }
 
+// <aero_ref_pt_shift_x> moves the aerodynamic reference point aft by its function times the
+// chord (FGAerodynamics::Run: vDXYZcg(eX) = RPBody(eX) - shift cbarw). The probe's AERORP is at
+// the CG; a lift of 100 lbf at alpha = 0 with the point 0.5 chord (2.45 ft) aft pitches by
+// r x F = -2.45 ft x 100 lbf = -245 lbf ft, nose down (exact up to the units' round trip,
+// 1e-12). Another child of <aerodynamics> flightsim does not read is an error, not left out.
+TEST(JsbsimProperties, ReferencePointShiftMovesTheLiftAft) {
+  const std::string lift =
+      R"(    <axis name="LIFT"><function name="aero/probe/lift"><value>100</value></function></axis>
+)";
+  const std::string file = ProbeAircraft("rp_shift", R"(  <aerodynamics>
+    <aero_ref_pt_shift_x><function name="aero/probe/shift"><value>0.5</value></function>
+    </aero_ref_pt_shift_x>
+)" + lift + "  </aerodynamics>\n");
+  const Aircraft ac = LoadAircraft(file).aircraft;
+  const BodyLoads l = LoadsAt(ac, 1524.0, Eigen::Vector3d(50.0, 0, 0), Eigen::Vector3d::Zero(),
+                              ControlVector<double>::Zero(), 0.0);
+  EXPECT_NEAR(l.aero_moment.y() / kLbfFt, -245.0, 1e-12 * 245);
+  EXPECT_NEAR(-l.aero_force.z() / kLbf, 100.0, 1e-12 * 100);
+  const std::string unread = ProbeAircraft(
+      "unread", "  <aerodynamics>\n    <ground_effect/>\n" + lift + "  </aerodynamics>\n");
+  EXPECT_EQ(ErrorOf(unread), unread +
+                                 ":18: <ground_effect>: not an element of <aerodynamics> flightsim "
+                                 "reads (axis, function, aero_ref_pt_shift_x, alphalimits, "
+                                 "hysteresis_limits, documentation)");
+}
+
 }  // namespace
 }  // namespace flightsim

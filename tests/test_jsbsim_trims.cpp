@@ -65,6 +65,24 @@ TEST(JsbsimTrims, Boeing314TrimsWhereJsbsimDoes) {
   EXPECT_NEAR(op.trim->elevator / kDegToRad, -2.525, 0.05);
 }
 
+// JSBSim 1.3.3's FGTrim on the Concorde at 300 KCAS, 5,000 ft (docs/jsbsim-fleet.md): alpha
+// 4.719 deg, elevator -3.331 deg. Its pitching moment depends on <aero_ref_pt_shift_x> (the
+// reference point 0.55-0.645 chord aft with Mach), its engines' thrust tables on a third key
+// (3-D FGTable); its loads then equal JSBSim's to 4e-12 at 200 random states. Bar and causes as
+// the c172r's (flightsim's alpha 0.034 deg higher). Not the throttle (JSBSim 0.703, flightsim
+// 0.609): JSBSim's FGTrim state, set in JSBSim again and held (tools/jsbsim_compare.py
+// accelerations), is not an equilibrium of its own model there (u_dot 0.13 m/s^2 at 200 KCAS),
+// while flightsim's trim is (u_dot 0.006, w_dot -0.031 m/s^2: the two Earths' difference).
+TEST(JsbsimTrims, ConcordeTrimsWhereJsbsimDoes) {
+  const std::string root = JsbsimRoot();
+  if (root.empty()) GTEST_SKIP() << "no JSBSim aircraft (set FLIGHTSIM_JSBSIM_ROOT)";
+  const Aircraft ac = Fleet(root, "Concorde");
+  const OperatingPoint op = TrimAt(ac, testing::LevelAtKcas(1524.0, 300));
+  ASSERT_TRUE(op.trim);
+  EXPECT_NEAR(op.trim->alpha / kDegToRad, 4.719, 0.05);
+  EXPECT_NEAR(op.trim->elevator / kDegToRad, -3.331, 0.05);
+}
+
 // The c172x's trims on either side of 50 m/s (1524 m) had parted: 0.737 of throttle at 49.9 m/s,
 // "no trim: throttle 1.26 is beyond its limit" at 50 (the first guess, alpha and elevator 0 and
 // throttle 0.5, sent the solve onto full throttle, where the engine is flat, and the free solve
