@@ -36,6 +36,19 @@ inline EngineConditions<double> ConditionsFromJsbsim(double mach, double p_psf, 
           Vector3<double>::Zero()};
 }
 
+// A turbine's thrust reads Mach and the density altitude only; the rest are placeholders (the
+// ISA's sea level).
+inline EngineConditions<double> TurbineAir(double mach, double density_altitude_ft) {
+  return {mach,
+          density_altitude_ft * kFt,
+          101325.0,
+          288.15,
+          1.225,
+          340.3,
+          Vector3<double>(mach * 340.3, 0, 0),
+          Vector3<double>::Zero()};
+}
+
 // The error ReadPropulsion gives for the <propulsion> text (of the made-up `file`), checked to be
 // one line; a failure of the test where it reads without one.
 inline std::string PropulsionErrorOf(const std::string& propulsion,

@@ -17,26 +17,15 @@
 namespace flightsim::jsbsim {
 namespace {
 
-using testing::kFt;
 using testing::kLbf;
+using testing::TurbineAir;
 
 const std::string kRoot = std::string(FLIGHTSIM_TEST_DATA_DIR) + "/jsbsim_propulsion";
 const std::string kDirect = "<thruster><location><x>0</x></location><direct/></thruster>";
 
-// A turbine's thrust reads Mach and the density altitude only; the rest are placeholders.
-EngineConditions<double> Air(double mach, double density_altitude_ft) {
-  return {mach,
-          density_altitude_ft * kFt,
-          101325.0,
-          288.15,
-          1.225,
-          340.3,
-          Vector3<double>(mach * 340.3, 0, 0),
-          Vector3<double>::Zero()};
-}
-
 double ThrustLbf(const Engine& e, double mach, double density_altitude_ft, double throttle) {
-  return EngineAt(e, Air(mach, density_altitude_ft), throttle, Vector3<double>::Zero()).thrust /
+  return EngineAt(e, TurbineAir(mach, density_altitude_ft), throttle, Vector3<double>::Zero())
+             .thrust /
          kLbf;
 }
 

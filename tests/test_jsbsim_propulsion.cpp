@@ -25,6 +25,7 @@ using testing::kFt;
 using testing::kLbf;
 using testing::kPsf;
 using testing::kSlugFt3;
+using testing::TurbineAir;
 
 namespace fs = std::filesystem;
 
@@ -46,18 +47,6 @@ PropulsionRead ReadAircraft(const std::string& file, std::optional<double> fuel 
 
 std::string Aircraft(const std::string& name) {
   return kRoot + "/aircraft/" + name + "/" + name + ".xml";
-}
-
-// A turbine's thrust reads Mach and the density altitude only; the rest are placeholders.
-EngineConditions<double> Air(double mach, double density_altitude_ft) {
-  return {mach,
-          density_altitude_ft * kFt,
-          101325.0,
-          288.15,
-          1.225,
-          340.3,
-          Vector3<double>(mach * 340.3, 0, 0),
-          Vector3<double>::Zero()};
 }
 
 const Vector3<double> kCg = Vector3<double>::Zero();
@@ -141,9 +130,9 @@ TEST(JsbsimPropulsion, SearchFoldersInJsbsimsOrder) {
 TEST(JsbsimPropulsion, TurbineThrustAtATablePointByHand) {
   const PropulsionRead r = ReadAircraft(Aircraft("737"));
   const Engine& e = r.propulsion.engines[0];
-  EXPECT_NEAR(Thrust(e, Air(0.4, 10000.0), 0.5), 3353.3568 * kLbf, 1e-9);
+  EXPECT_NEAR(Thrust(e, TurbineAir(0.4, 10000.0), 0.5), 3353.3568 * kLbf, 1e-9);
   // Throttle 0: the idle thrust alone, 40 x 0.96 lbf.
-  EXPECT_NEAR(Thrust(e, Air(0.4, 10000.0), 0.0), 38.4 * kLbf, 1e-9);
+  EXPECT_NEAR(Thrust(e, TurbineAir(0.4, 10000.0), 0.0), 38.4 * kLbf, 1e-9);
 }
 
 // J79 of the F-4N at Mach 0.9, 20000 ft, full throttle (augmented, augmethod 1): MaxThrust 15800
@@ -152,8 +141,8 @@ TEST(JsbsimPropulsion, TurbineThrustAtATablePointByHand) {
 TEST(JsbsimPropulsion, AugmentedTurbineAtFullThrottle) {
   const PropulsionRead r = ReadAircraft(Aircraft("F4N"));
   const Engine& e = r.propulsion.engines[0];
-  EXPECT_NEAR(Thrust(e, Air(0.9, 20000.0), 1.0), 10794.56 * kLbf, 1e-8);
-  EXPECT_LT(Thrust(e, Air(0.9, 20000.0), 0.99), 10000.0 * kLbf);
+  EXPECT_NEAR(Thrust(e, TurbineAir(0.9, 20000.0), 1.0), 10794.56 * kLbf, 1e-8);
+  EXPECT_LT(Thrust(e, TurbineAir(0.9, 20000.0), 0.99), 10000.0 * kLbf);
 }
 
 TEST(JsbsimPropulsion, LoadsAboutTheCgInBodyAxes) {
@@ -161,10 +150,10 @@ TEST(JsbsimPropulsion, LoadsAboutTheCgInBodyAxes) {
   // (x forward, z down); with F = (T, 0, 0) each, M = r x F = (0, r_z T, -r_y T): the yaws
   // cancel, the pitch moments add to 2 x 5 in x T.
   const PropulsionRead r = ReadAircraft(Aircraft("737"));
-  const double t = Thrust(r.propulsion.engines[0], Air(0.4, 10000.0), 0.5);
+  const double t = Thrust(r.propulsion.engines[0], TurbineAir(0.4, 10000.0), 0.5);
   const Vector3<double> cg(600 * kIn, 0.0, -35 * kIn);
   const PropulsionLoads<double> l =
-      ComputePropulsionLoads(r.propulsion, Air(0.4, 10000.0), 0.5, cg);
+      ComputePropulsionLoads(r.propulsion, TurbineAir(0.4, 10000.0), 0.5, cg);
   EXPECT_NEAR(l.force_B.x(), 2 * t, 1e-9 * t);
   EXPECT_EQ(l.force_B.y(), 0.0);
   EXPECT_EQ(l.force_B.z(), 0.0);
@@ -190,7 +179,7 @@ TEST(JsbsimPropulsion, ThrustLinePitchedUpTiltsTheForceUp) {
   const Vector3<double> d = r.propulsion.engines[0].thruster.transform_B.col(0);
   EXPECT_NEAR(d.x(), std::sqrt(3.0) / 2, 1e-15);
   EXPECT_NEAR(d.z(), -0.5, 1e-15);
-  EXPECT_NEAR(Thrust(r.propulsion.engines[0], Air(0.5, 0.0), 1.0), 1000 * kLbf, 1e-9);
+  EXPECT_NEAR(Thrust(r.propulsion.engines[0], TurbineAir(0.5, 0.0), 1.0), 1000 * kLbf, 1e-9);
 }
 
 TEST(JsbsimPropulsion, JetDerivativeOfThrustWithThrottle) {
@@ -234,7 +223,7 @@ TEST(JsbsimPropulsion, ThrustEqualsJsbsimsOwn) {
   for (const JsbsimPoint& p : points) {
     const PropulsionRead r = ReadAircraft(Aircraft(p.aircraft));
     const double t =
-        Thrust(r.propulsion.engines[0], Air(p.mach, p.density_altitude_ft), p.throttle);
+        Thrust(r.propulsion.engines[0], TurbineAir(p.mach, p.density_altitude_ft), p.throttle);
     EXPECT_NEAR(t / kLbf, p.thrust_lbf, 1e-8 * p.thrust_lbf)
         << p.aircraft << " M " << p.mach << " throttle " << p.throttle;
   }

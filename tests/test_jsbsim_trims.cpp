@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "flightsim/aircraft_file.hpp"
@@ -31,6 +32,18 @@ OperatingPoint LevelAt(const Aircraft& ac, double altitude, double speed) {
   return TrimAt(ac, r);
 }
 
+// JSBSim's FGTrim of the fleet model `name` at `kcas`, 5,000 ft: flightsim's alpha and elevator
+// (deg) within the issue's 0.05 deg of JSBSim's; the trim, for the callers' further checks.
+std::optional<TrimResult> ExpectTrimAsJsbsims(const std::string& root, const std::string& name,
+                                              double kcas, double alpha_deg, double elevator_deg) {
+  const OperatingPoint op = TrimAt(Fleet(root, name), testing::LevelAtKcas(1524.0, kcas));
+  EXPECT_TRUE(op.trim) << name;
+  if (!op.trim) return std::nullopt;
+  EXPECT_NEAR(op.trim->alpha / kDegToRad, alpha_deg, 0.05) << name;
+  EXPECT_NEAR(op.trim->elevator / kDegToRad, elevator_deg, 0.05) << name;
+  return op.trim;
+}
+
 // JSBSim 1.3.3's FGTrim on the c172r at 70 KCAS, 5,000 ft (docs/jsbsim-fleet.md, "Trims side by
 // side"): alpha 5.920 deg, elevator -1.969 deg, throttle 0.7521. The issue's bar for alpha is
 // 0.05 deg; the difference left (0.035 deg) is the models' atmospheres and Earths (JSBSim's
@@ -40,12 +53,10 @@ OperatingPoint LevelAt(const Aircraft& ac, double altitude, double speed) {
 TEST(JsbsimTrims, C172rTrimsWhereJsbsimDoes) {
   const std::string root = JsbsimRoot();
   if (root.empty()) GTEST_SKIP() << "no JSBSim aircraft (set FLIGHTSIM_JSBSIM_ROOT)";
-  const Aircraft ac = Fleet(root, "c172r");
-  const OperatingPoint op = TrimAt(ac, testing::LevelAtKcas(1524.0, 70));
-  ASSERT_TRUE(op.trim);
-  EXPECT_NEAR(op.trim->alpha / kDegToRad, 5.920, 0.05);
-  EXPECT_NEAR(op.trim->elevator / kDegToRad, -1.969, 0.05);
-  EXPECT_NEAR(op.trim->throttle, 0.7521, 0.005);
+  const std::optional<TrimResult> trim = ExpectTrimAsJsbsims(root, "c172r", 70, 5.920, -1.969);
+  if (trim) {
+    EXPECT_NEAR(trim->throttle, 0.7521, 0.005);
+  }
 }
 
 // JSBSim 1.3.3's FGTrim on the Boeing314 at 120 KCAS, 5,000 ft (docs/jsbsim-fleet.md): alpha
@@ -58,11 +69,7 @@ TEST(JsbsimTrims, C172rTrimsWhereJsbsimDoes) {
 TEST(JsbsimTrims, Boeing314TrimsWhereJsbsimDoes) {
   const std::string root = JsbsimRoot();
   if (root.empty()) GTEST_SKIP() << "no JSBSim aircraft (set FLIGHTSIM_JSBSIM_ROOT)";
-  const Aircraft ac = Fleet(root, "Boeing314");
-  const OperatingPoint op = TrimAt(ac, testing::LevelAtKcas(1524.0, 120));
-  ASSERT_TRUE(op.trim);
-  EXPECT_NEAR(op.trim->alpha / kDegToRad, 3.682, 0.05);
-  EXPECT_NEAR(op.trim->elevator / kDegToRad, -2.525, 0.05);
+  ExpectTrimAsJsbsims(root, "Boeing314", 120, 3.682, -2.525);
 }
 
 // JSBSim 1.3.3's FGTrim on the Concorde at 300 KCAS, 5,000 ft (docs/jsbsim-fleet.md): alpha
@@ -76,11 +83,7 @@ TEST(JsbsimTrims, Boeing314TrimsWhereJsbsimDoes) {
 TEST(JsbsimTrims, ConcordeTrimsWhereJsbsimDoes) {
   const std::string root = JsbsimRoot();
   if (root.empty()) GTEST_SKIP() << "no JSBSim aircraft (set FLIGHTSIM_JSBSIM_ROOT)";
-  const Aircraft ac = Fleet(root, "Concorde");
-  const OperatingPoint op = TrimAt(ac, testing::LevelAtKcas(1524.0, 300));
-  ASSERT_TRUE(op.trim);
-  EXPECT_NEAR(op.trim->alpha / kDegToRad, 4.719, 0.05);
-  EXPECT_NEAR(op.trim->elevator / kDegToRad, -3.331, 0.05);
+  ExpectTrimAsJsbsims(root, "Concorde", 300, 4.719, -3.331);
 }
 
 // The c172x's trims on either side of 50 m/s (1524 m) had parted: 0.737 of throttle at 49.9 m/s,

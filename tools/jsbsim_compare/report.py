@@ -334,6 +334,15 @@ def render(rows, fleet, meta):
         for text, names in groups.items():
             w(f"- {', '.join(names)}: {text}")
         w("")
+    untrimmed = [r["name"] for r in rows if r["name"] in NO_TRIM_CAUSES
+                 and not any(p.get("flightsim", {}).get("trimmed")
+                             for p in r.get("trim", {}).get("points", []))]
+    if untrimmed:
+        w("Why flightsim finds no trim, as far as it was traced:")
+        w("")
+        for name in untrimmed:
+            w(f"- **{name}**: {NO_TRIM_CAUSES[name]}")
+        w("")
     w("## Forces above 1e-6")
     w("")
     w("What each difference comes from, as far as it was traced (JSBSim 1.3.3 measured at the "
@@ -419,9 +428,37 @@ def render(rows, fleet, meta):
     return "\n".join(L) + "\n"
 
 
+# Why flightsim finds no level trim of an airplane over the grid, where it was traced (the
+# render's list under the table; an airplane that trims is left out of it).
+NO_TRIM_CAUSES = {
+    "L410": "its propeller file (`vrtule2`) gives `<diameter> 99 </diameter>` with no unit, "
+    "which JSBSim reads as feet (FGPropeller: `FindElementValueAsNumberConvertTo(\"diameter\", "
+    "\"FT\")` converts only a stated unit): the 99-ft propellers' drag (107 kN at 120 KCAS, "
+    "throttle 0.5, in flightsim) exceeds any thrust; in JSBSim the same propellers stay at 0 rpm, "
+    "feathered, and its FGTrim never trims either.",
+    "fokker50": "its engines' IELU torque limit (640 ft lbf) is passed from a throttle of about "
+    "0.15, where the propulsive force is already negative (−2256 N at 0.1); flightsim refuses a "
+    "state above the limit (the limiter's steady state is not modelled), and JSBSim itself, "
+    "frozen at 160 KCAS with full throttle, holds each engine at 146 hp and −338 lbf.",
+    "Pterosaur": "its flapping wing's phase `fcs/wing-pos-linear` is a summer that adds to "
+    "itself every frame (an integrator): no steady state, flightsim's error is the property "
+    "cycle; JSBSim's states never settle either (200 of 200).",
+    "C130": "its turbines give the propellers too little power to fly level (in JSBSim too, "
+    "which never trims it).",
+    "B17": "no trim inside the throttle's limit (nor does JSBSim's FGTrim).",
+    "wrightFlyer1903": "its 12 hp do not hold it level at 5,000 ft (it trims at sea level).",
+    "f16": "its aileron path reaches a PID (`fcs/roll-rate-pid`): at a steady state its output "
+    "is an unknown the trim would have to solve for (docs/jsbsim.md); not done yet.",
+    "f22": "its thrust vectoring is scheduled from the pitch channel's integrator: the same "
+    "unknown as the f16's PID; not done yet.",
+}
+
 # Why an airplane's loads part from JSBSim's by more than 1e-6 of the force scale: what was
 # measured and what is suspected (the render's section "Forces above 1e-6").
 FORCE_CAUSES = {
+    "Boeing314": "propulsive X, four governed propellers (`HamiltonStd6243A-3`, 10–30°, "
+    "394–1350 rpm) as the c182's; its aerodynamics (which read the attitude) agree to 4e-12. "
+    "182 of its 200 states have an engine stopped in JSBSim.",
     "T38": "aerodynamic M. Its FCS writes only the `-norm` positions (`fcs/elevator-pos-norm` "
     "from the pitch command, scheduled on Mach), never `-rad` (where a file "
     "writes a `-norm` from the `-rad`, as the 787-8 does, flightsim evaluates that component): "
