@@ -62,7 +62,12 @@ void Reader::ReadAerodynamics(Aircraft& ac) {
   for (const Element* f : functions_)
     compiler.Define(jsbsim::CanonicalProperty(AttributeOr(*f, "name")), *f, file_);
   std::map<std::string, std::string> refused;  // property -> why its component is refused
+  const std::vector<SurfaceCommand> behind = CommandsBehindControllers();
+  for (const SurfaceCommand& b : behind) compiler.Define(b.property, *b.function, file_);
   for (const Element* c : components_) {
+    if (std::any_of(behind.begin(), behind.end(),
+                    [c](const SurfaceCommand& b) { return b.replaced == c; }))
+      continue;
     try {
       compiler.DefineComponent(*c, file_);
     } catch (const InputError& e) {

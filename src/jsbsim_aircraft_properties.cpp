@@ -1,11 +1,15 @@
 // The properties flightsim supplies to a JSBSim aircraft's program: its state, its constants.
+#include <algorithm>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 #include "flightsim/errors.hpp"
+#include "flightsim/format.hpp"
 #include "jsbsim_aircraft_reader.hpp"
 
 namespace flightsim::detail::fdm_config {
@@ -83,6 +87,9 @@ constexpr NamedQuantity kQuantities[] = {
     {"fcs/elevator-pos-norm", Q::kElevatorNorm},
     {"fcs/mag-elevator-pos-rad", Q::kMagElevatorRad},
     {"fcs/left-aileron-pos-rad", Q::kLeftAileronRad},
+    // An aileron position with no side (the F-16's): the left one's sign, as FGFCS gives the
+    // left aileron +aileron-cmd-norm and the right one its negative.
+    {"fcs/aileron-pos-rad", Q::kLeftAileronRad},
     {"fcs/left-aileron-pos-deg", Q::kLeftAileronDeg},
     {"fcs/left-aileron-pos-norm", Q::kLeftAileronNorm},
     {"fcs/mag-left-aileron-pos-rad", Q::kMagLeftAileronRad},
@@ -96,6 +103,31 @@ constexpr NamedQuantity kQuantities[] = {
     {"fcs/mag-rudder-pos-rad", Q::kMagRudderRad},
     {"fcs/throttle-pos-norm", Q::kThrottleNorm},
 };
+
+// An element made by the reader (a <function> defining a property from another), at `line`.
+std::unique_ptr<Element> MadeElement(const char* name, std::string text, int line) {
+  auto e = std::make_unique<Element>();
+  e->name = name;
+  e->text = std::move(text);
+  e->line = line;
+  return e;
+}
+
+// <product><property>from</property><value>factor</value></product>.
+std::unique_ptr<Element> ScaledProduct(const std::string& from, double factor, int line) {
+  auto product = MadeElement("product", "", line);
+  product->children.push_back(MadeElement("property", from, line));
+  // 17 digits: the number round-trips.
+  product->children.push_back(MadeElement("value", detail::FormatDigits(factor, 17), line));
+  return product;
+}
+
+// <function> of `body`.
+std::unique_ptr<Element> MadeFunction(std::unique_ptr<Element> body, int line) {
+  auto f = MadeElement("function", "", line);
+  f->children.push_back(std::move(body));
+  return f;
+}
 
 // The surfaces flightsim flies: always supplied, never computed from the FCS's commands.
 bool IsSurface(Q q) { return q >= Q::kElevatorRad && q <= Q::kMagRudderRad; }
@@ -189,6 +221,83 @@ std::optional<Q> Reader::CommandFromSurface(const std::string& p) const {
     return surface.second;
   }
   return std::nullopt;
+}
+
+// Whether `property`'s flight controls reach, through the <input>s of the components that compute
+// it, a component with no steady state of its own (a pid or an integrator).
+bool Reader::ReachesController(const std::string& property) const {
+  std::vector<std::string> todo = {property}, seen;
+  while (!todo.empty()) {
+    const std::string p = todo.back();
+    todo.pop_back();
+    if (std::find(seen.begin(), seen.end(), p) != seen.end()) continue;
+    seen.push_back(p);
+    const auto it = producers_.find(p);
+    if (it == producers_.end()) continue;
+    const Element& c = *it->second;
+    if (c.name == "pid" || c.name == "integrator") return true;
+    for (const Element* in : Children(c, "input")) {
+      std::string read = xml::Trim(in->text);
+      if (!read.empty() && read.front() == '-') read.erase(0, 1);
+      todo.push_back(jsbsim::CanonicalProperty(read));
+    }
+  }
+  return false;
+}
+
+// The flown surfaces (IsSurface) that a zero-centred aerosurface_scale (one input, no domain,
+// no clip, a positive gain or none) computes from a command whose flight controls reach a
+// controller with no steady state (the F-16's aileron from its roll-rate command, a PID's output
+// plus the stick). At a steady state such a controller's error is zero and its output whatever
+// holds the airplane there, so flightsim flies the surface and the command is the scale
+// inverted at it: command = position / (gain max) above 0, / (gain -min) below (FGAerosurfaceScale
+// ::Run's zero-centred map). What follows from the command besides the surface (the F-16's
+// flaperons) is then evaluated from the surface flown; the component computing the command and
+// the controller behind it are not.
+std::vector<Reader::SurfaceCommand> Reader::CommandsBehindControllers() {
+  std::vector<SurfaceCommand> out;
+  const auto node = MadeElement;
+  for (const NamedQuantity& n : kQuantities) {
+    const auto it = producers_.find(n.property);
+    if (!IsSurface(n.quantity) || it == producers_.end() || it->second->name != "aerosurface_scale")
+      continue;
+    const Element& c = *it->second;
+    const std::vector<const Element*> in = Children(c, "input");
+    if (in.size() != 1 || c.Child("domain") != nullptr || c.Child("clipto") != nullptr) continue;
+    const std::string read = xml::Trim(in[0]->text);
+    if (read.empty() || read.front() == '-') continue;
+    const std::string command = jsbsim::CanonicalProperty(read);
+    const auto producer = producers_.find(command);
+    // Two flown surfaces of one command (the left aileron and the unsided one, both -aileron):
+    // the first defines it.
+    if (producer == producers_.end() || !ReachesController(command) ||
+        std::any_of(out.begin(), out.end(),
+                    [&](const SurfaceCommand& b) { return b.property == command; }))
+      continue;
+    const Element* zero = c.Child("zero_centered");
+    const double gain =
+        c.Child("gain") ? xml::ParseNumber(xml::Trim(c.Child("gain")->text)).value_or(0) : 1.0;
+    const Element* range = c.Child("range");
+    const auto bound = [&](const char* name, double fallback) {
+      const Element* b = range != nullptr ? range->Child(name) : nullptr;
+      return b != nullptr ? xml::ParseNumber(xml::Trim(b->text)).value_or(0) : fallback;
+    };
+    const double hi = gain * bound("max", 1.0), lo = -gain * bound("min", -1.0);
+    if ((zero != nullptr && (xml::Trim(zero->text) == "0" || xml::Trim(zero->text) == "false")) ||
+        !(hi > 0) || !(lo > 0))
+      continue;
+    // <function><ifthen><ge>S 0</ge> S (1/hi) S (1/lo)</ifthen></function>
+    auto ge = node("ge", "", c.line);
+    ge->children.push_back(node("property", n.property, c.line));
+    ge->children.push_back(node("value", "0", c.line));
+    auto ifthen = node("ifthen", "", c.line);
+    ifthen->children.push_back(std::move(ge));
+    for (double by : {hi, lo})
+      ifthen->children.push_back(ScaledProduct(n.property, 1 / by, c.line));
+    made_.push_back(MadeFunction(std::move(ifthen), c.line));
+    out.push_back({command, made_.back().get(), producer->second});
+  }
+  return out;
 }
 
 // A property of the propulsion that the aerodynamics read: bound to its quantity (or a constant),
@@ -360,6 +469,22 @@ bool Reader::BindOne(jsbsim::ProgramCompiler& compiler,
   if (IsWeightOnWheels(p)) {  // FGLGear's WOW: flightsim flies in the air, no gear on the ground
     compiler.Constant(p, 0.0);
     return false;
+  }
+  // FGFCS ties each configuration surface's -rad and -deg positions to one value (SetDsbPos,
+  // SetDspPos): the one the file's flight controls do not write follows the one they do (the
+  // F-16's aerodynamics read fcs/speedbrake-pos-rad, its FCS writes fcs/speedbrake-pos-deg).
+  for (const char* surface : {"speedbrake", "spoiler"}) {
+    const std::string rad = std::string("fcs/") + surface + "-pos-rad",
+                      deg = std::string("fcs/") + surface + "-pos-deg";
+    for (const auto& [read, written, factor] :
+         {std::tuple{rad, deg, 1 / kJsbsimRadToDeg}, std::tuple{deg, rad, kJsbsimRadToDeg}}) {
+      const auto writer = producers_.find(written);
+      if (p != read || writer == producers_.end()) continue;
+      const int line = writer->second->line;
+      made_.push_back(MadeFunction(ScaledProduct(written, factor, line), line));
+      compiler.Define(p, *made_.back(), file_);
+      return true;
+    }
   }
   if (p == "simulation/sim-time-sec") {
     // FGFDMExec's clock: a steady state has no time; 0, JSBSim's at run_ic (the p51d's buffet

@@ -78,6 +78,15 @@ class Reader {
   bool BindPropulsion(jsbsim::ProgramCompiler& compiler, const std::string& p,
                       ProgramInputs& inputs) const;
   std::optional<Q> CommandFromSurface(const std::string& p) const;
+  bool ReachesController(const std::string& property) const;
+  // A flown surface's command behind a controller (CommandsBehindControllers): the property,
+  // the <function> that defines it from the surface, and the component it replaces.
+  struct SurfaceCommand {
+    std::string property;
+    const Element* function = nullptr;
+    const Element* replaced = nullptr;
+  };
+  std::vector<SurfaceCommand> CommandsBehindControllers();
   const Element* Declared(const std::string& p) const;
   bool UnwrittenNorm(const std::string& property, Q quantity) const;
   bool NormFromRad(const std::string& property, Q quantity) const;
@@ -97,6 +106,7 @@ class Reader {
   // components and functions by the properties they define, with the file each is in: defined
   // only where the aerodynamics reads a property nothing else gives (BindUnresolved).
   std::vector<std::unique_ptr<Element>> system_documents_;
+  std::vector<std::unique_ptr<Element>> made_;  // the <function>s CommandsBehindControllers makes
   std::vector<std::string> system_files_;
   std::map<std::string, std::pair<const Element*, std::string>> system_definitions_;
   std::shared_ptr<JsbsimAerodynamics> aero_ = std::make_shared<JsbsimAerodynamics>();

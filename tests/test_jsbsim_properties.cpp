@@ -585,5 +585,68 @@ TEST(JsbsimProperties, ReferencePointShiftMovesTheLiftAft) {
                                  "hysteresis_limits, documentation)");
 }
 
+// A surface behind a controller with no steady state (the F-16's roll channel: a PID of the
+// stick less the roll rate, plus the stick, scaled to fcs/aileron-pos-rad, and a mix of the same
+// command the aerodynamics reads too). At a steady state the PID's output is whatever holds the
+// airplane, so flightsim flies the position (fcs/aileron-pos-rad = -aileron, the left aileron's
+// sign) and the command is the scale inverted there (CommandsBehindControllers): command =
+// position / 0.375 above 0, / 0.25 below; the mix = 2 command. Hand values, exact up to the
+// units' round trip (1e-12). And FGFCS's tie of a speedbrake's -rad to the -deg the flight
+// controls write: a kinematic of 0-60 deg at flightsim's speedbrake 0.5 reads 30 deg, 0.5236 rad.
+TEST(JsbsimProperties, SurfaceBehindAControllerIsFlownAndItsCommandInverted) {
+  const std::string file = ProbeAircraft("controller", R"(  <flight_control name="probe">
+    <channel name="Roll">
+      <summer name="fcs/roll-trim-error">
+        <input>fcs/aileron-cmd-norm</input> <input>-velocities/p-aero-rad_sec</input>
+      </summer>
+      <pid name="fcs/roll-rate-pid">
+        <input>fcs/roll-trim-error</input> <kp>3</kp> <ki>0.0005</ki> <kd>0</kd>
+      </pid>
+      <summer name="fcs/roll-rate-command">
+        <input>fcs/roll-rate-pid</input> <input>fcs/aileron-cmd-norm</input>
+        <clipto> <min>-1</min> <max>1</max> </clipto>
+      </summer>
+      <aerosurface_scale name="fcs/aileron-control">
+        <input>fcs/roll-rate-command</input>
+        <range> <min>-0.25</min> <max>0.375</max> </range>
+        <output>fcs/aileron-pos-rad</output>
+      </aerosurface_scale>
+      <pure_gain name="fcs/mix"> <input>fcs/roll-rate-command</input> <gain>2</gain> </pure_gain>
+      <aerosurface_scale name="fcs/left-aileron-control">
+        <input>fcs/roll-rate-command</input>
+        <range> <min>-0.25</min> <max>0.375</max> </range>
+        <output>fcs/left-aileron-pos-rad</output>
+      </aerosurface_scale>
+    </channel>
+    <channel name="Speedbrake">
+      <kinematic name="fcs/speedbrake-control">
+        <input>fcs/speedbrake-cmd-norm</input>
+        <traverse>
+          <setting> <position>0</position> <time>0</time> </setting>
+          <setting> <position>60</position> <time>1</time> </setting>
+        </traverse>
+        <output>fcs/speedbrake-pos-deg</output>
+      </kinematic>
+    </channel>
+  </flight_control>
+  <aerodynamics>
+)" + Axis("ROLL", "fcs/aileron-pos-rad") + Axis("PITCH", "fcs/mix") +
+                                                           Axis("YAW", "fcs/speedbrake-pos-rad") +
+                                                           "  </aerodynamics>\n");
+  JsbsimOptions options;
+  options.speedbrake = 0.5;
+  const Aircraft ac = LoadAircraft(file, options).aircraft;
+  for (const auto& [aileron, position, mix] :
+       {std::tuple{-0.1, 0.1, 2 * 0.1 / 0.375}, std::tuple{0.1, -0.1, 2 * -0.1 / 0.25}}) {
+    ControlVector<double> u = ControlVector<double>::Zero();
+    u[kAileron] = aileron;
+    const BodyLoads l =
+        LoadsAt(ac, 1524.0, Eigen::Vector3d(50.0, 0, 0), Eigen::Vector3d::Zero(), u, 0.0);
+    EXPECT_NEAR(l.aero_moment.x() / kLbfFt, position, 1e-12) << aileron;
+    EXPECT_NEAR(l.aero_moment.y() / kLbfFt, mix, 1e-12) << aileron;
+    EXPECT_NEAR(l.aero_moment.z() / kLbfFt, 30 * std::acos(-1.0) / 180, 1e-12) << aileron;
+  }
+}
+
 }  // namespace
 }  // namespace flightsim

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "flightsim/aircraft_file.hpp"
 #include "flightsim/analysis.hpp"
@@ -84,6 +85,24 @@ TEST(JsbsimTrims, ConcordeTrimsWhereJsbsimDoes) {
   const std::string root = JsbsimRoot();
   if (root.empty()) GTEST_SKIP() << "no JSBSim aircraft (set FLIGHTSIM_JSBSIM_ROOT)";
   ExpectTrimAsJsbsims(root, "Concorde", 300, 4.719, -3.331);
+}
+
+// JSBSim 1.3.3's FGTrim on the f16 at 300 and 350 KCAS, 5,000 ft (docs/jsbsim-fleet.md): alpha
+// 1.931 and 1.001 deg. Its aerodynamics read the file's own fcs/aileron-pos-rad, behind a
+// roll-rate PID that flightsim flies as the surface (CommandsBehindControllers), and
+// fcs/speedbrake-pos-rad, tied to the -deg its FCS writes; its loads then equal JSBSim's to 8e-12
+// at the 105 random states compared. Bar and causes as the c172r's (flightsim's alpha 0.021 and
+// 0.012 deg higher). Not the elevator (0.08 deg apart at every speed) nor the throttle: JSBSim's
+// FCS scales its throttle past 1 (the afterburner), so its FGTrim throttle is not flightsim's.
+TEST(JsbsimTrims, F16TrimsWhereJsbsimDoes) {
+  const std::string root = JsbsimRoot();
+  if (root.empty()) GTEST_SKIP() << "no JSBSim aircraft (set FLIGHTSIM_JSBSIM_ROOT)";
+  const Aircraft ac = Fleet(root, "f16");
+  for (const auto& [kcas, alpha_deg] : {std::pair{300.0, 1.931}, std::pair{350.0, 1.001}}) {
+    const OperatingPoint op = TrimAt(ac, testing::LevelAtKcas(1524.0, kcas));
+    ASSERT_TRUE(op.trim) << kcas;
+    EXPECT_NEAR(op.trim->alpha / kDegToRad, alpha_deg, 0.05) << kcas;
+  }
 }
 
 // The c172x's trims on either side of 50 m/s (1524 m) had parted: 0.737 of throttle at 49.9 m/s,

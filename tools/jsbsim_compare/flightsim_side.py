@@ -100,8 +100,12 @@ def aileron_source(xml):
     left) / 2, exact only where the two are antisymmetric; "difference" where it reads neither
     but a property the FCS makes of them (the c172x's fcs/effective-aileron-pos = (left -
     right) / 2): (right - left) / 2 again, exact where the FCS reads only their difference, so
-    such a state is compared whatever its positions (a wrong guess shows as a mismatch)."""
+    such a state is compared whatever its positions (a wrong guess shows as a mismatch);
+    "unsided" where it reads the file's own fcs/aileron-pos-rad (the F-16's, which flightsim flies
+    as -aileron, the left aileron's sign: docs/jsbsim.md): aileron = -that position."""
     props = aero_properties(xml)
+    if "fcs/aileron-pos-rad" in props:
+        return "unsided"
     left = any(p.startswith(("fcs/left-aileron-pos", "fcs/mag-left-aileron")) for p in props)
     right = any(p.startswith(("fcs/right-aileron-pos", "fcs/mag-right-aileron")) for p in props)
     if left and not right:
@@ -116,7 +120,9 @@ def controls(state, source):
     where they do): flightsim has one antisymmetric aileron, one throttle 0..1 for every engine,
     the mixture at 1 and no loads of a stopped piston engine (NoSolutionError: FGPiston stops
     below 80 % of its idle rpm, and flightsim says so rather than give a windmilling thrust)."""
-    if source == "left":
+    if source == "unsided":
+        aileron = -state["unsided_aileron"]
+    elif source == "left":
         aileron = -state["left_aileron"]
     elif source == "right":
         aileron = state["right_aileron"]

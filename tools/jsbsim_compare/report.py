@@ -447,10 +447,9 @@ NO_TRIM_CAUSES = {
     "which never trims it).",
     "B17": "no trim inside the throttle's limit (nor does JSBSim's FGTrim).",
     "wrightFlyer1903": "its 12 hp do not hold it level at 5,000 ft (it trims at sea level).",
-    "f16": "its aileron path reaches a PID (`fcs/roll-rate-pid`): at a steady state its output "
-    "is an unknown the trim would have to solve for (docs/jsbsim.md); not done yet.",
-    "f22": "its thrust vectoring is scheduled from the pitch channel's integrator: the same "
-    "unknown as the f16's PID; not done yet.",
+    "f22": "its thrust vectoring (`fcs/tvc-pos-rad`) is scheduled from the pitch channel's "
+    "integrator, not through a surface flightsim flies (docs/jsbsim.md, \"A surface behind a "
+    "controller\"): no steady state flightsim evaluates.",
 }
 
 # Why an airplane's loads part from JSBSim's by more than 1e-6 of the force scale: what was

@@ -260,6 +260,8 @@ class StateSetter:
             "elevator": m.get("fcs/elevator-pos-rad", 0.0),
             "left_aileron": m.get("fcs/left-aileron-pos-rad", 0.0),
             "right_aileron": m.get("fcs/right-aileron-pos-rad", 0.0),
+            # the aileron position with no side that some files give (the F-16's)
+            "unsided_aileron": m.get("fcs/aileron-pos-rad", None),
             "rudder": m.get("fcs/rudder-pos-rad", 0.0),
             "throttle": [m.get(f"fcs/throttle-pos-norm[{i}]", 0.0) for i in range(m.n_engines)],
             # a file's FCS may lean it (c172x, c310: automatic mixture control of P-psf)
