@@ -92,8 +92,10 @@ TEST(JsbsimTrims, ConcordeTrimsWhereJsbsimDoes) {
 // roll-rate PID that flightsim flies as the surface (CommandsBehindControllers), and
 // fcs/speedbrake-pos-rad, tied to the -deg its FCS writes; its loads then equal JSBSim's to 8e-12
 // at the 105 random states compared. Bar and causes as the c172r's (flightsim's alpha 0.021 and
-// 0.012 deg higher). Not the elevator (0.08 deg apart at every speed) nor the throttle: JSBSim's
-// FCS scales its throttle past 1 (the afterburner), so its FGTrim throttle is not flightsim's.
+// 0.012 deg higher; at 160 KCAS, 0.107 deg, where JSBSim's FGTrim state, set in JSBSim again and
+// held, is not an equilibrium of its own model, u_dot 0.33 m/s^2, and flightsim's trim is, u_dot
+// 0.006 and w_dot -0.031: tools/jsbsim_compare.py accelerations). Not the elevator (0.08 deg
+// apart at every speed) nor the throttle (JSBSim's FCS doubles the command into the position).
 TEST(JsbsimTrims, F16TrimsWhereJsbsimDoes) {
   const std::string root = JsbsimRoot();
   if (root.empty()) GTEST_SKIP() << "no JSBSim aircraft (set FLIGHTSIM_JSBSIM_ROOT)";

@@ -52,7 +52,15 @@ def flightsim_trims(doc, binary, glider=False):
                                      "rudder") if fs.get(k) is not None}
             st.update(altitude=alt, speed=fs["speed"], throttle=fs.get("throttle") or 0.0)
             try:
-                p["jsbsim_at_flightsim"] = trim.accelerations(doc["aircraft"], st)["accelerations"]
+                a = trim.accelerations(doc["aircraft"], st)
+                p["jsbsim_at_flightsim"] = a["accelerations"]
+                # a surface JSBSim's flight controls do not bring to flightsim's position (the
+                # f16's alpha limiter holds its elevator): the accelerations are not at the state
+                missed = [f"{name} {s['position']:.4g} rad for {s['target']:.4g}"
+                          for name, s in a["surfaces"].items()
+                          if isinstance(s, dict) and abs(s["position"] - s["target"]) > 1e-6]
+                if missed:
+                    p["jsbsim_at_flightsim"]["unreached"] = ", ".join(missed)
             except Exception as e:  # JSBSim cannot evaluate the state: say so
                 p["jsbsim_at_flightsim"] = {"error": str(e)}
     return doc
@@ -383,6 +391,9 @@ def render(rows, fleet, meta):
                     lin = max(abs(acc[k]) for k in ("udot", "vdot", "wdot"))
                     ang = max(abs(acc[k]) for k in ("pdot", "qdot", "rdot"))
                     note += f"JSBSim at flightsim's trim: {lin:.1e} m/s², {ang:.1e} rad/s²"
+                    if acc.get("unreached"):
+                        note += (f" (not at it: JSBSim's flight controls give the "
+                                 f"{acc['unreached']})")
             elif not fs.get("trimmed"):
                 msg = _generic(fs.get("message") or "not run")
                 note += "flightsim: " + (msg if len(msg) <= 100 else msg[:97] + "...")

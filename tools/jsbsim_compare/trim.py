@@ -32,7 +32,10 @@ def _accelerations(f):
 def aileron(m):
     """flightsim's aileron from JSBSim's positions: (right - left) / 2, flightsim's reader
     taking fcs/left-aileron-pos-rad = -aileron and fcs/right-aileron-pos-rad = +aileron
-    (differential ailerons, as the c172x's, make the two unequal)."""
+    (differential ailerons, as the c172x's, make the two unequal); where the file gives its own
+    unsided fcs/aileron-pos-rad (the F-16's), which flightsim flies as -aileron, minus that."""
+    if m.has("fcs/aileron-pos-rad"):
+        return -m.get("fcs/aileron-pos-rad")
     return 0.5 * (m.get("fcs/right-aileron-pos-rad", 0.0) - m.get("fcs/left-aileron-pos-rad", 0.0))
 
 
@@ -132,8 +135,8 @@ def timing(aircraft, altitude_ft=5000.0, kcas=120.0, repeat=5):
 # --------------------------------------------------------------------------------------------
 # JSBSim's own accelerations at a state (e.g. flightsim's trim): the equilibrium check.
 
-def _solve_command(m, cmd_prop, position, target, settle):
-    """The command in [-1, 1] whose position (after the FCS) is `target`, by bisection on the
+def _solve_command(m, cmd_prop, position, target, settle, lo=-1.0, hi=1.0):
+    """The command in [lo, hi] whose position (after the FCS) is `target`, by bisection on the
     FCS's monotone map (aerosurface_scale and kinematic are piecewise linear and monotone);
     the achieved position is returned with it (it is the target where the travel allows)."""
     def pos(c):
@@ -141,7 +144,6 @@ def _solve_command(m, cmd_prop, position, target, settle):
         settle()
         return position()
 
-    lo, hi = -1.0, 1.0
     plo, phi = pos(lo), pos(hi)
     sign = 1.0 if phi >= plo else -1.0
     if sign * target <= sign * plo:
@@ -181,6 +183,13 @@ def accelerations(aircraft, state):
         if m.has(cmd) and name in state:
             c, p = _solve_command(m, cmd, position, state[name], settle)
             achieved[name] = {"command": c, "position": p, "target": state[name]}
+    # flightsim's throttle is the position; a file's FCS may scale the command (the F-16's
+    # pure_gain of 2): the command that gives it, where the position is not the command
+    for i in range(m.n_engines):
+        pos = f"fcs/throttle-pos-norm[{i}]"
+        if "throttle" in state and abs(m.get(pos, 0.0) - state["throttle"]) > 1e-12:
+            _solve_command(m, f"fcs/throttle-cmd-norm[{i}]", lambda pos=pos: m.get(pos, 0.0),
+                           state["throttle"], settle, lo=0.0, hi=1.0)
     achieved["throttle"] = [m.get(f"fcs/throttle-pos-norm[{i}]", 0.0) for i in range(m.n_engines)]
     passes, change, moving = settle()
     st, loads = setter.read()
