@@ -140,6 +140,10 @@ def controls(state, source):
         why = "mixture position not 1 (the file's FCS leans it)"
     elif not all(state.get("engine_running") or [True]):
         why = "an engine stopped in JSBSim"
+    elif any(rpm == 0.0 for rpm in state.get("engine_rpm") or []):
+        # a turboprop JSBSim leaves at rest (the fokker50's, the L410's: 0 rpm, feathered,
+        # no thrust) while it counts as running; flightsim's engine is at its steady state
+        why = "a propeller at 0 rpm in JSBSim"
     elif state["mach"] >= 1.0 and any(r is not None for r in state.get("engine_rpm") or []):
         why = "Mach 1 or more with a piston engine (flightsim refuses: beyond its inlet model)"
     return {"elevator": state["elevator"], "aileron": aileron, "rudder": state["rudder"],

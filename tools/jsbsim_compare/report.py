@@ -466,6 +466,11 @@ NO_TRIM_CAUSES = {
 # Why an airplane's loads part from JSBSim's by more than 1e-6 of the force scale: what was
 # measured and what is suspected (the render's section "Forces above 1e-6").
 FORCE_CAUSES = {
+    "fokker50": "propulsive X at 2 of its 16 states (56, 129: 3e-2, 6e-2), where JSBSim's "
+    "propellers turn at 2665 rpm, the governed maximum, and the aerodynamic M that follows "
+    "through the propwash its aerodynamics read (`systems/propulsion/thrust-coefficient`, of the "
+    "engines' thrust); the other 14 agree to 4e-12. Suspected: the pc7's (the turboprop's "
+    "trim-phase power at `run_ic`); 25 states whose propellers JSBSim leaves at 0 rpm are left out.",
     "Boeing314": "propulsive X, four governed propellers (`HamiltonStd6243A-3`, 10–30°, "
     "394–1350 rpm) as the c182's; its aerodynamics (which read the attitude) agree to 4e-12. "
     "182 of its 200 states have an engine stopped in JSBSim.",
