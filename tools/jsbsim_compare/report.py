@@ -466,6 +466,10 @@ NO_TRIM_CAUSES = {
 # Why an airplane's loads part from JSBSim's by more than 1e-6 of the force scale: what was
 # measured and what is suspected (the render's section "Forces above 1e-6").
 FORCE_CAUSES = {
+    "J3Cub": "aerodynamic Z at one state of 193 (83: alpha 24.6°, throttle 0.51), through the "
+    "propwash its aerodynamics read (`prop-induced-velocity_fps`, `thrust-coefficient`): its "
+    "propeller windmills there, −73 N in JSBSim (1528 rpm) against flightsim's −251 N, an engine "
+    "and propeller power balance at another rpm, as the L17's; the other 192 agree to 6e-12.",
     "fokker50": "propulsive X at 2 of its 16 states (56, 129: 3e-2, 6e-2), where JSBSim's "
     "propellers turn at 2665 rpm, the governed maximum, and the aerodynamic M that follows "
     "through the propwash its aerodynamics read (`systems/propulsion/thrust-coefficient`, of the "
