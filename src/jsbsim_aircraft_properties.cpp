@@ -185,6 +185,34 @@ constexpr NamedQuantity kPropulsionMoments[] = {
     {"moments/n-prop-lbsft", Q::kPropYawMomentLbsft},
 };
 
+// An <aerosurface_scale> that maps through zero (FGAerosurfaceScale::Run: Output = Gain Input
+// Range.max above 0, Gain Input (-Range.min) below): one input, the default domain [-1, 1],
+// zero-centred, a positive gain or none, no clip. Its input as written and the
+// output per unit input on either side; else nullopt.
+struct ZeroCentredScale {
+  std::string input;
+  double above = 1, below = 1;
+};
+std::optional<ZeroCentredScale> AsZeroCentredScale(const Element& c) {
+  const std::vector<const Element*> in = Children(c, "input");
+  if (c.name != "aerosurface_scale" || in.size() != 1 || c.Child("domain") != nullptr ||
+      c.Child("clipto") != nullptr)
+    return std::nullopt;
+  if (const Element* z = c.Child("zero_centered")) {
+    const std::string v = xml::Trim(z->text);
+    if (v == "0" || v == "false") return std::nullopt;
+  }
+  const auto number = [](const Element* e, double fallback) {
+    return e != nullptr ? xml::ParseNumber(xml::Trim(e->text)) : std::optional<double>(fallback);
+  };
+  const Element* range = c.Child("range");
+  const std::optional<double> gain = number(c.Child("gain"), 1.0),
+                              max = number(range ? range->Child("max") : nullptr, 1.0),
+                              min = number(range ? range->Child("min") : nullptr, -1.0);
+  if (!gain || !max || !min || !(*gain > 0)) return std::nullopt;
+  return ZeroCentredScale{xml::Trim(in[0]->text), *gain * *max, -*gain * *min};
+}
+
 }  // namespace
 
 // A pilot's command that the aerodynamics read (wrightFlyer1903's fcs/elevator-cmd-norm):
@@ -204,20 +232,9 @@ std::optional<Q> Reader::CommandFromSurface(const std::string& p) const {
   for (const auto& [command, surface] : kCommands) {
     if (p != command) continue;
     const auto it = producers_.find(surface.first);
-    if (it == producers_.end() || it->second->name != "aerosurface_scale") return std::nullopt;
-    const Element& c = *it->second;
-    const std::vector<const Element*> in = Children(c, "input");
-    if (in.size() != 1 || xml::Trim(in[0]->text) != command || c.Child("domain") != nullptr ||
-        c.Child("clipto") != nullptr)
-      return std::nullopt;
-    if (const Element* z = c.Child("zero_centered")) {
-      const std::string v = xml::Trim(z->text);
-      if (v == "0" || v == "false") return std::nullopt;
-    }
-    if (const Element* g = c.Child("gain")) {
-      const std::optional<double> gain = xml::ParseNumber(xml::Trim(g->text));
-      if (!gain || !(*gain > 0)) return std::nullopt;
-    }
+    if (it == producers_.end()) return std::nullopt;
+    const std::optional<ZeroCentredScale> scale = AsZeroCentredScale(*it->second);
+    if (!scale || scale->input != command) return std::nullopt;
     return surface.second;
   }
   return std::nullopt;
@@ -256,17 +273,13 @@ bool Reader::ReachesController(const std::string& property) const {
 // the controller behind it are not.
 std::vector<Reader::SurfaceCommand> Reader::CommandsBehindControllers() {
   std::vector<SurfaceCommand> out;
-  const auto node = MadeElement;
   for (const NamedQuantity& n : kQuantities) {
     const auto it = producers_.find(n.property);
-    if (!IsSurface(n.quantity) || it == producers_.end() || it->second->name != "aerosurface_scale")
-      continue;
+    if (!IsSurface(n.quantity) || it == producers_.end()) continue;
     const Element& c = *it->second;
-    const std::vector<const Element*> in = Children(c, "input");
-    if (in.size() != 1 || c.Child("domain") != nullptr || c.Child("clipto") != nullptr) continue;
-    const std::string read = xml::Trim(in[0]->text);
-    if (read.empty() || read.front() == '-') continue;
-    const std::string command = jsbsim::CanonicalProperty(read);
+    const std::optional<ZeroCentredScale> scale = AsZeroCentredScale(c);
+    if (!scale || scale->input.empty() || scale->input.front() == '-') continue;
+    const std::string command = jsbsim::CanonicalProperty(scale->input);
     const auto producer = producers_.find(command);
     // Two flown surfaces of one command (the left aileron and the unsided one, both -aileron):
     // the first defines it.
@@ -274,23 +287,13 @@ std::vector<Reader::SurfaceCommand> Reader::CommandsBehindControllers() {
         std::any_of(out.begin(), out.end(),
                     [&](const SurfaceCommand& b) { return b.property == command; }))
       continue;
-    const Element* zero = c.Child("zero_centered");
-    const double gain =
-        c.Child("gain") ? xml::ParseNumber(xml::Trim(c.Child("gain")->text)).value_or(0) : 1.0;
-    const Element* range = c.Child("range");
-    const auto bound = [&](const char* name, double fallback) {
-      const Element* b = range != nullptr ? range->Child(name) : nullptr;
-      return b != nullptr ? xml::ParseNumber(xml::Trim(b->text)).value_or(0) : fallback;
-    };
-    const double hi = gain * bound("max", 1.0), lo = -gain * bound("min", -1.0);
-    if ((zero != nullptr && (xml::Trim(zero->text) == "0" || xml::Trim(zero->text) == "false")) ||
-        !(hi > 0) || !(lo > 0))
-      continue;
+    const double hi = scale->above, lo = scale->below;
+    if (!(hi > 0) || !(lo > 0)) continue;  // the range across 0: invertible on both sides
     // <function><ifthen><ge>S 0</ge> S (1/hi) S (1/lo)</ifthen></function>
-    auto ge = node("ge", "", c.line);
-    ge->children.push_back(node("property", n.property, c.line));
-    ge->children.push_back(node("value", "0", c.line));
-    auto ifthen = node("ifthen", "", c.line);
+    auto ge = MadeElement("ge", "", c.line);
+    ge->children.push_back(MadeElement("property", n.property, c.line));
+    ge->children.push_back(MadeElement("value", "0", c.line));
+    auto ifthen = MadeElement("ifthen", "", c.line);
     ifthen->children.push_back(std::move(ge));
     for (double by : {hi, lo})
       ifthen->children.push_back(ScaledProduct(n.property, 1 / by, c.line));

@@ -433,7 +433,8 @@ void DefineComponent(Registry& registry, const Element& component, const std::st
   // each <output>: the value goes to a slot of the component's own, which they copy, so an
   // <output> keeps it where another component writes the same name (the P-51D's two
   // fcs/sine-wave-generator, each with its own output).
-  const int value = registry.SlotOf("<" + component.name + ">@" + file + ":" + std::to_string(component.line));
+  const int value =
+      registry.SlotOf("<" + component.name + ">@" + file + ":" + std::to_string(component.line));
   registry.Define(value, compiler.emitter().Finish(value), where);
   outputs.emplace_back(named, &component);
   for (const auto& [slot, at] : outputs) {
